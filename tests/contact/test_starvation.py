@@ -17,9 +17,12 @@ from bearing_mj.contact import (FRICTION_TRACTION, LAW_FILM_CUTOFF, MARTIN_COEFF
                                 palmgren_stiffness)
 from bearing_mj.contact.line_contact_parameters import max_starvation_exponent
 from bearing_mj.contact.film import film_constants
-from bearing_mj.contact.starvation import (FLOODED_EXIT, starved_load_factor,
-                                           starved_load_factor_derivatives, starved_martin_exact,
-                                           starved_shear_factor, starved_squeeze_factor)
+from bearing_mj.contact.starvation import (FLOODED_EXIT, FLOODED_ROLLING_INTEGRAL,
+                                           starved_load_factor, starved_load_factor_derivatives,
+                                           starved_martin_exact, starved_rolling_exact,
+                                           starved_rolling_factor, starved_shear_factor,
+                                           starved_squeeze_factor)
+from bearing_mj.contact.traction import ROLLING_COEFFICIENT
 from bearing_mj.params import ParameterError, load_parameters
 from bearing_mj.params.validation import FILM_LOAD_EXPONENTS
 from bearing_mj import DEFAULT_PARAMETERS
@@ -34,7 +37,8 @@ def reynolds_starved(oil_ratio):
     """Direct integration of dp/dx = 6 eta Sum u (h - h_e)/h^3 from the meniscus
     h(x_in) = h_oil with p(x_in) = 0, the exit x_e (h_e = h(x_e)) found by shooting on
     p(x_e) = 0 (Reynolds: p = dp/dx = 0 there). Returns (x_e/sqrt(2 R h0), load per
-    length, Couette shear per length eta du int dx/h), in SI."""
+    length, Couette shear per length eta du int dx/h, rolling force per length
+    int (h/2) dp/dx dx), in SI."""
     def h(x):
         return H0 + x * x / (2 * R)
 
@@ -55,7 +59,13 @@ def reynolds_starved(oil_ratio):
     sol = pressure_at(x_e, dense=True)
     load = quad(lambda x: sol.sol(x)[0], x_in, x_e, limit=400, epsabs=0, epsrel=1e-11)[0]
     shear = ETA * DU * quad(lambda x: 1.0 / h(x), shear_from, x_e, limit=400, epsrel=1e-12)[0]
-    return x_e / scale, load, shear
+    h_e = h(x_e)
+    def poiseuille(x):
+        return 3 * ETA * SUM_U * (h(x) - h_e) / h(x) ** 2
+    # split where the integrand changes sign (h = h_e at -x_e), so no piece cancels
+    rolling = sum(quad(poiseuille, a, b, limit=400, epsabs=0, epsrel=1e-12)[0]
+                  for a, b in ((shear_from, -x_e), (-x_e, x_e)))
+    return x_e / scale, load, shear, rolling
 
 
 @pytest.fixture(scope="module")
@@ -64,24 +74,30 @@ def flooded():
 
 
 def test_flooded_reynolds_is_martins_cylinder(flooded):
-    xe, load, shear = flooded
+    xe, load, shear, rolling = flooded
     assert xe == pytest.approx(FLOODED_EXIT, rel=1e-6)
     # Martin (1916): 4.896 eta u_bar R / h0 = 2.448 eta Sum u R / h0; the law uses 2.44
     assert load == pytest.approx(2.4475 * ETA * SUM_U * R / H0, rel=1e-4)
     assert MARTIN_COEFFICIENT == pytest.approx(load * H0 / (ETA * SUM_U * R), rel=4e-3)
     assert shear == pytest.approx(2.8487 * ETA * DU * math.sqrt(R / H0), rel=1e-4)
+    # the rigid cylinder's rolling force, c_R eta Sum u sqrt(R/h0), c_R = 2.3005
+    assert rolling == pytest.approx(2.3005 * ETA * SUM_U * math.sqrt(R / H0), rel=1e-4)
+    assert 3 * math.sqrt(2) * FLOODED_ROLLING_INTEGRAL == pytest.approx(
+        ROLLING_COEFFICIENT, rel=1e-6)
 
 
 @pytest.mark.parametrize("oil_ratio", [1.02, 1.2, 1.6, 2.5, 5.0, 20.0, 200.0])
 def test_starved_cylinder_against_reynolds(oil_ratio, flooded):
-    xe, load, shear = reynolds_starved(oil_ratio)
+    xe, load, shear, rolling = reynolds_starved(oil_ratio)
     exact = starved_martin_exact(oil_ratio)
+    assert starved_rolling_exact(oil_ratio) == pytest.approx(rolling / flooded[3], rel=1e-6)
     assert exact[0] == pytest.approx(xe, rel=1e-7)
     assert exact[1] == pytest.approx(load / flooded[1], rel=1e-6)
     assert exact[2] == pytest.approx(shear / flooded[2], rel=1e-6)
     rho = 1.0 / oil_ratio  # the kernel's fits, to their stated accuracy (5e-6 absolute)
     assert starved_load_factor(rho) == pytest.approx(load / flooded[1], rel=1e-4, abs=5e-7)
     assert starved_shear_factor(rho) == pytest.approx(shear / flooded[2], rel=1e-4, abs=2e-7)
+    assert starved_rolling_factor(rho) == pytest.approx(rolling / flooded[3], rel=1e-4, abs=2e-6)
 
 
 def test_starved_squeeze_against_its_integral():
@@ -103,14 +119,24 @@ def test_fits_against_the_closed_forms_everywhere():
         assert abs(starved_load_factor(rho) - w) <= 5e-7
         assert abs(starved_shear_factor(rho) - t) <= 2e-7
         assert abs(starved_squeeze_factor(rho) - s) <= 6e-6
+        assert abs(starved_rolling_factor(rho) - starved_rolling_exact(1.0 / rho)) <= 2e-6
 
+
+def test_the_inlet_makes_the_rolling_force_so_it_starves_first():
+    # the rolling force is made where the pressure rises, in the inlet that starvation
+    # cuts: it falls faster than the load at every supply layer
+    for rho in (0.01, 0.1, 0.3, 0.5, 0.8):
+        assert starved_rolling_factor(rho) < starved_load_factor(rho)
+    assert starved_rolling_factor(0.1) == pytest.approx(0.454, abs=1e-3)
 
 def test_limits_flooded_and_fully_starved():
     # 1 at rho = 0 to the rounding of Horner's sum (coefficients up to ~2500)
     assert starved_load_factor(0.0) == pytest.approx(1.0, abs=1e-12)
     assert starved_shear_factor(0.0) == pytest.approx(1.0, abs=1e-12)
     assert starved_squeeze_factor(0.0) == pytest.approx(1.0, abs=1e-12)
-    for f in (starved_load_factor, starved_shear_factor, starved_squeeze_factor):
+    assert starved_rolling_factor(0.0) == pytest.approx(1.0, abs=1e-12)
+    for f in (starved_load_factor, starved_shear_factor, starved_squeeze_factor,
+              starved_rolling_factor):
         assert f(1.0) == 0.0 and f(1.5) == 0.0
     # near the meniscus: load ~ (1 - rho)^2 (C1), shear ~ (1 - rho)^(1/2), squeeze ~ ^(3/2)
     e1, e2 = 1e-4, 4e-4
@@ -118,6 +144,9 @@ def test_limits_flooded_and_fully_starved():
     assert starved_shear_factor(1 - e2) / starved_shear_factor(1 - e1) == pytest.approx(2, rel=2e-3)
     assert (starved_squeeze_factor(1 - e2) / starved_squeeze_factor(1 - e1)
             == pytest.approx(8, rel=2e-3))
+    # rolling force ~ (1 - rho)^(5/2)
+    assert (starved_rolling_factor(1 - e2) / starved_rolling_factor(1 - e1)
+            == pytest.approx(32, rel=2e-3))
 
 
 @pytest.mark.parametrize("rho", [0.01, 0.2, 0.5, 0.8, 0.97])

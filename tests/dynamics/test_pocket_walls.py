@@ -16,7 +16,7 @@ from bearing_mj.contact.line_contact import LAW_FILM_CUTOFF, MEMO_SIZE
 from bearing_mj.dynamics import layout as L
 from bearing_mj.dynamics.kernel import (_pocket_wall, _wall_geometry, _wall_speeds,
                                         bearing_forces)
-from bearing_mj.dynamics.kernel_parameters import kernel_parameters
+from bearing_mj.dynamics.kernel_parameters import kernel_parameters, pocket_film_extent
 from bearing_mj.geometry.derived import derive_geometry
 from bearing_mj.geometry.pocket import wall_segments
 
@@ -63,10 +63,15 @@ def test_the_default_v_pockets_tangent_points_lie_beyond_every_walls_end(bearing
     # walls a, c: the round at the cage's outside is more than 1 mm away; b, d: 144 um
     assert to_round[0] == to_round[2] and to_round[1] == to_round[3]
     assert to_round[0] > 1e-3 and 100e-6 < to_round[1] < 200e-6
-    # all beyond the 100 um film cut-off: a centred roller touches no wall
+    # all beyond the film's reach (the 10 um supply layer): a centred roller touches no wall
+    extent = pocket_film_extent(p)
+    assert extent == p.lubricant.inlet_oil_layer
     assert [geometry(bearing, w, (0.0, 0.0))[0] for w in range(4)] == [math.inf] * 4
-    towards_b = 60e-6 * walls.edge_centre[1] / np.linalg.norm(walls.edge_centre[1])
-    assert geometry(bearing, 1, towards_b)[0] == pytest.approx(to_round[1] - 60e-6, abs=1e-12)
+    shift = to_round[1] - 0.5 * extent  # towards the round of b, to half the reach
+    towards_b = shift * walls.edge_centre[1] / np.linalg.norm(walls.edge_centre[1])
+    assert geometry(bearing, 1, towards_b)[0] == pytest.approx(0.5 * extent, abs=1e-12)
+    towards_b = (to_round[1] - 1.01 * extent) / shift * towards_b  # just out of reach
+    assert geometry(bearing, 1, towards_b)[0] == math.inf
 
 
 def test_straight_pocket_walls_meet_at_the_pocket_centre(default_params):
@@ -94,7 +99,7 @@ def test_on_the_flat_the_wall_is_its_plane(bearing):
 
 def test_beyond_the_end_the_roller_meets_the_round(bearing):
     p, g, _, walls = bearing
-    r, rho, h = g.roller_radius, p.pocket.edge_radius, 10e-6
+    r, rho, h = g.roller_radius, p.pocket.edge_radius, 0.5 * pocket_film_extent(p)
     for w in range(4):
         o, m, e = walls.edge_centre[w], g.wall_normals[w], walls.along[w]
         theta = math.radians(25.0)
@@ -115,11 +120,28 @@ def test_beyond_the_vertex_the_partner_wall_takes_over(bearing):
     assert geometry(bearing, w, centre)[0] == math.inf
 
 
+def test_a_straight_pockets_roller_on_the_pitch_circle_meets_one_wall_not_two(default_params):
+    # walls a and b of a straight pocket lie on one line and meet at the foot of the
+    # pocket centre: a roller exactly there meets wall a alone (no double count), and
+    # just inside the pitch circle wall b alone, at the same gap
+    p = default_params.replace(**{"pocket.alpha": math.pi / 2, "pocket.beta": math.pi / 2})
+    g = derive_geometry(p)
+    params = kernel_parameters(p, g)
+    ws = int(params[L.P_AT_WALL_SEGMENT])
+
+    def gap(w, zeta):
+        return _wall_geometry(0.0, zeta, g.wall_normals[w, 0], g.wall_normals[w, 1],
+                              g.wall_offsets[w], g.roller_radius, params,
+                              ws + L.WALL_SEGMENT_WIDTH * w)[0]
+    assert math.isfinite(gap(0, 0.0)) and gap(1, 0.0) == math.inf
+    assert gap(0, -1e-9) == math.inf and gap(1, -1e-9) == pytest.approx(gap(0, 0.0), abs=1e-15)
+
+
 def test_the_gap_is_c1_across_the_walls_end(bearing):
-    # a roller moving parallel to the wall at 20 um from its plane: the gap and its slope
+    # a roller moving parallel to the wall at half the film's reach from its plane: the gap and its slope
     # along the path do not jump where the flat gives way to the round
-    _, g, _, walls = bearing
-    r, h, step = g.roller_radius, 20e-6, 1e-7
+    p, g, _, walls = bearing
+    r, h, step = g.roller_radius, 0.5 * pocket_film_extent(p), 1e-7
     for w in range(4):
         m, e, end = g.wall_normals[w], walls.along[w], walls.end[w]
 

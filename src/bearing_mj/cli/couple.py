@@ -19,6 +19,7 @@ from ..coupling import couple
 from ..coupling.heat_balance import VALID
 from ..coupling.results import COUPLED, SUMMARY_FILE, UNCOUPLED
 from ..dynamics import DynamicsResult
+from ..dynamics.validity import combine_validity
 from ..thermal import ClearanceClosedError
 from .exit_codes import (EXIT_INTERRUPTED, EXIT_SEIZED, sigterm_as_interrupt,
                          status_exit_code)
@@ -65,7 +66,7 @@ def run_coupled(params_file: Path, speed_rpm: float | None, load_n: float | None
 
         record_coupled(build_model(params), result, rerun_path, **recording)
         click.echo(f"wrote {rerun_path} (open it with: rerun {rerun_path})")
-    validity = result.thermal.get("validity", VALID)
+    validity = combine_validity(result.thermal.get("validity", VALID), result.coupled.validity)
     if validity != VALID:
         click.echo(f"warning: {validity}; this result is outside the model's range", err=True)
     if result.status == "seized":

@@ -125,4 +125,6 @@ def run_simulation(params_file: Path, speed_rpm: float | None, load_n: float | N
 
         record_dynamics(sim.bearing, result, rerun_path, **recording)
         click.echo(f"wrote {rerun_path} (open it with: rerun {rerun_path})")
+    if result.validity != "ok":
+        click.echo(f"warning: {result.validity}", err=True)
     return status_exit_code(result.status)

@@ -42,7 +42,7 @@ The law (every piece is derived and sourced in docs/MODEL.md section 8.3):
   of the film thickness *is* the film's compliance in series with the Hertz contact (its tangent is
   exactly K1 K2/(K1 + K2)), so no further series softening is applied;
 * damping: Hunt-Crossley Q_el alpha_h delta_dot on the solid's deflection rate, plus the
-  rigid-cylinder squeeze film (3 pi/sqrt 2) eta l R^1.5 (g^-1.5 - h_c^-1.5)(-h_dot) at
+  rigid-cylinder squeeze film C eta l R^1.5 (g^-1.5 - h_c^-1.5)(-h_dot), C = 3 pi sqrt 2, at
   the film gap g = max(h, h_f), limited smoothly to the quasi-static load (Q tanh(x/Q));
   F = max(Q + damping, 0);
 * film extent (docs/MODEL.md section 8.3.6): with the fixed cut-off as above; starved
@@ -93,7 +93,8 @@ from .line_contact_parameters import (LAW_BLEND_WIDTH, LAW_BOUNDARY_EXPONENT,
                                       LAW_VISCOSITY, ROLLING_EHL, ROLLING_FILM, ROLLING_NONE,
                                       line_contact_parameters)
 from .line_contact_solve import _FASTMATH, _capped_film, _contact_load, _martin_terms, _tanh
-from .starvation import starved_load_factor, starved_shear_factor, starved_squeeze_factor
+from .starvation import (starved_load_factor, starved_rolling_factor, starved_shear_factor,
+                         starved_squeeze_factor)
 from .traction import (EHL_ROLLING_U_EXPONENT, EHL_ROLLING_W_EXPONENT, FRICTION_COULOMB,
                        FRICTION_LIMITING_SHEAR, FRICTION_TRACTION, asperity_share,
                        limiting_shear_stress, smooth_sign, traction_coefficient)
@@ -163,12 +164,11 @@ def _couette_extent(g, g_inv_sqrt, law):
 @njit(cache=True, fastmath=_FASTMATH, inline="always", error_model="numpy")
 def _rolling_extent(g, g_inv_sqrt, law):
     """The gap factor of the rigid-isoviscous rolling force c_R eta Sum u l sqrt(R) (this):
-    g^-1/2 less its value at the cut-off, or g^-1/2 times the starved load factor (an
-    approximation: the starved rolling force's own factor is not derived; docs/MODEL.md
-    section 8.3.4)."""
+    g^-1/2 less its value at the cut-off, or g^-1/2 times the starved rolling factor
+    (docs/MODEL.md sections 8.3.4 and 8.3.6)."""
     inv_oil = law[LAW_INV_OIL_LAYER]
     if inv_oil > 0.0:
-        return g_inv_sqrt * starved_load_factor(g * inv_oil)
+        return g_inv_sqrt * starved_rolling_factor(g * inv_oil)
     return g_inv_sqrt - law[LAW_INV_SQRT_CUTOFF]
 
 

@@ -41,7 +41,7 @@ LAW_FILM_COEFFICIENT = 19      #: c0 of h_f = c0 u_bar^m Q^-n (derived)
 LAW_FILM_LOAD_EXPONENT = 20    #: n (derived)
 LAW_FILM_SPEED_EXPONENT = 21   #: m (derived)
 LAW_HYDRO_COEFFICIENT = 22     #: 2.44 eta R l (derived, N s)
-LAW_SQUEEZE_COEFFICIENT = 23   #: (3 pi/sqrt 2) eta l R^1.5 (derived, N s m^0.5)
+LAW_SQUEEZE_COEFFICIENT = 23   #: C eta l R^1.5, C = 3 pi sqrt 2 (derived, N s m^0.5)
 LAW_SHEAR_COEFFICIENT = 24     #: 2.83 eta l R^0.5 (derived, N s m^-0.5)
 LAW_FILM_CAP = 25              #: h_c / 2, the soft upper bound of h_f (derived, m)
 LAW_INV_CUTOFF = 26            #: 1/h_c (derived, 1/m)
@@ -85,9 +85,13 @@ CUTOFF_CAP_EXPONENT = 4.0
 #: Martin's rigid-isoviscous coefficient with the entrainment sum: 4.9 u_bar = 2.44 Sum u
 #: (Martin 1916; the paper's eqs. 12 and 14).
 MARTIN_COEFFICIENT = 2.44
-#: Rigid cylinder approaching a plane, squeeze force (3 pi / sqrt 2) eta l R^1.5 h^-1.5
-#: (-h_dot); the paper's eq. (10) with L_M = l: 2.12 pi = 6.66 (docs/MODEL.md section 8.3.2).
-SQUEEZE_COEFFICIENT = 3.0 * math.pi / math.sqrt(2.0)
+#: Rigid cylinder approaching a plane, squeeze force C eta l R^1.5 h^-1.5 (-h_dot)
+#: (docs/MODEL.md section 8.3.2): Reynolds' equation gives C = 3 pi sqrt 2 = 13.3
+#: (contact.squeeze_film = "reynolds"); the paper's eq. (10) with L_M = l prints
+#: 3 pi / sqrt 2 = 6.66, half of it ("paper").
+SQUEEZE_COEFFICIENT = 3.0 * math.pi * math.sqrt(2.0)
+PAPER_SQUEEZE_COEFFICIENT = 3.0 * math.pi / math.sqrt(2.0)
+SQUEEZE_FILMS = {"reynolds": SQUEEZE_COEFFICIENT, "paper": PAPER_SQUEEZE_COEFFICIENT}
 #: Default smooth floor on the entrainment sum (m/s).
 DEFAULT_ENTRAINMENT_SPEED_FLOOR = 1e-3
 #: Default floor on the film thickness (m): 1 nm, below any surface roughness.
@@ -117,6 +121,7 @@ def line_contact_parameters(radius_eq: float, length: float, viscosity: float,
                             film_extent: str | int = FILM_EXTENT_CUTOFF,
                             inlet_oil_layer: float = math.nan,
                             starvation_exponent: float = math.nan,
+                            squeeze_coefficient: float = SQUEEZE_COEFFICIENT,
                             ) -> np.ndarray:
     """Parameter array of one line contact for :func:`.line_contact.line_contact`.
 
@@ -181,6 +186,9 @@ def line_contact_parameters(radius_eq: float, length: float, viscosity: float,
     starvation_exponent : float, optional
         gamma of the starved EHL film h_f = h_raw (1 + (h_raw/h_oil)^gamma)^(-1/gamma)
         (Chevalier et al. 1998); starved extent only, 0 < gamma < 1/(2 n).
+    squeeze_coefficient : float, optional
+        C of the squeeze force C eta l R^1.5 g^-1.5 (-h_dot): 3 pi sqrt 2 from Reynolds'
+        equation (default), 3 pi / sqrt 2 as the paper prints it.
 
     Returns
     -------
@@ -262,7 +270,7 @@ def line_contact_parameters(radius_eq: float, length: float, viscosity: float,
     law[LAW_FILM_LOAD_EXPONENT] = n
     law[LAW_FILM_SPEED_EXPONENT] = m
     law[LAW_HYDRO_COEFFICIENT] = MARTIN_COEFFICIENT * eta * r * ln
-    law[LAW_SQUEEZE_COEFFICIENT] = SQUEEZE_COEFFICIENT * eta * ln * r ** 1.5
+    law[LAW_SQUEEZE_COEFFICIENT] = squeeze_coefficient * eta * ln * r ** 1.5
     law[LAW_SHEAR_COEFFICIENT] = COUETTE_COEFFICIENT * eta * ln * math.sqrt(r)
     law[LAW_FILM_CAP] = 0.5 * film_cutoff
     law[LAW_INV_CUTOFF] = 1.0 / film_cutoff
@@ -320,7 +328,8 @@ def max_starvation_exponent(load_exponent: float) -> float:
 
 __all__ = sorted(
     [name for name in list(globals()) if name.startswith(("LAW_", "FILM_EXTENT"))]
-    + ["MARTIN_COEFFICIENT", "SQUEEZE_COEFFICIENT", "DEFAULT_ENTRAINMENT_SPEED_FLOOR",
+    + ["MARTIN_COEFFICIENT", "PAPER_SQUEEZE_COEFFICIENT", "SQUEEZE_COEFFICIENT",
+       "SQUEEZE_FILMS", "DEFAULT_ENTRAINMENT_SPEED_FLOOR",
        "DEFAULT_FILM_THICKNESS_FLOOR", "DEFAULT_EYRING_STRESS", "DEFAULT_LIMITING_SHEAR",
        "DEFAULT_COMPOSITE_ROUGHNESS", "ROLLING_NONE", "ROLLING_FILM", "ROLLING_EHL",
        "CUTOFF_CAP_EXPONENT", "line_contact_parameters", "max_starvation_exponent"])

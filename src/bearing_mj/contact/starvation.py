@@ -21,17 +21,22 @@ docs/MODEL.md section 8.3.6), with r = 1 + s^2 = h_oil/h0 and u_e = 1 + xi_e^2:
 * Couette shear per length: eta du sqrt(2R/h0) (atan xi_e + atan s)
   (flooded: 2.849 eta du sqrt(R/h0));
 * squeeze (p = 0 at both menisci +-s): 6 sqrt 2 eta R^1.5 h0^-1.5 (-h_dot)
-  (atan s + s/r - 2 s/r^2) (flooded: 3 pi sqrt 2 ...).
+  (atan s + s/r - 2 s/r^2) (flooded: 3 pi sqrt 2 ...);
+* rolling force per length, the Poiseuille shear (h/2) dp/dx integrated from the
+  meniscus to the exit: 3 sqrt 2 eta Sum u sqrt(R/h0) (G(atan xi_e) - G(-atan s)),
+  G(g) = (1 - xi_e^2) g/2 - (1 + xi_e^2) sin 2g/4 (flooded: c_R = 2.3005).
 
 The law uses each as a factor of its flooded value, Phi(h0/h_oil), in [0, 1]: 1 when
 flooded (h_oil/h0 -> inf), 0 at the meniscus. The kernel evaluates polynomial fits in
 t = tan(atan(s)/2) = sqrt(1 - rho)/(1 + sqrt(rho)), rho = h0/h_oil (no trigonometric
 function; every factor is analytic in t): Phi_load = t^4 P_w(t), Phi_shear = t P_t(t),
-Phi_squeeze = t^3 P_s(t), P(1) = 1 exactly. The fits were made by least squares on the
+Phi_squeeze = t^3 P_s(t), Phi_rolling = t^5 P_r(t), P(1) = 1 exactly. The fits were made by least squares on the
 closed forms above (:func:`starved_martin_exact`; tests/contact/test_starvation.py
 checks them to 5e-6 and the closed forms against a direct integration of Reynolds'
 equation). Near the meniscus the load goes as (h_oil - h0)^2 (so it and its slope are
-continuous there), the shear as (h_oil - h0)^(1/2), the squeeze as (h_oil - h0)^(3/2).
+continuous there), the shear as (h_oil - h0)^(1/2), the squeeze as (h_oil - h0)^(3/2), the rolling force
+as (h_oil - h0)^(5/2): the rolling force is made in the inlet, which starvation cuts
+first, so it falls much faster than the load (Phi_rolling = 0.45 where Phi_load = 0.78).
 """
 
 from __future__ import annotations
@@ -49,6 +54,10 @@ FLOODED_EXIT = 0.47512992009305627
 FLOODED_LOAD_INTEGRAL = 0.20395702057972373
 #: Shear integral of the flooded cylinder, pi/2 + atan(xi_e).
 FLOODED_SHEAR_INTEGRAL = 2.0143506610126796
+#: Rolling-force integral of the flooded cylinder, (1 - xi_e^2)(pi/2 + atan xi_e)/2 - xi_e/2;
+#: c_R = 3 sqrt 2 times this.
+FLOODED_ROLLING_INTEGRAL = ((1.0 - FLOODED_EXIT ** 2) * (math.pi / 2 + math.atan(FLOODED_EXIT)) / 2
+                            - FLOODED_EXIT / 2)
 
 #: Monomial coefficients (in t, ascending) of P_w, P_t, P_s (fits to the closed forms).
 _LOAD_COEFFICIENTS = (
@@ -65,9 +74,15 @@ _SQUEEZE_COEFFICIENTS = (
     142.85219597413072, 36.32051797747911, -376.25898684508525, -157.3808481974988,
     1644.5883911888652, -2520.416479384785, 1889.7311081417417, -735.4660443420552,
     119.5128171760397)
+_ROLLING_COEFFICIENTS = (
+    6.639080584260859, 0.0017968576795574568, -12.398131578100807, 1.229496911163291,
+    -7.2147183756188555, 75.70246277425217, -283.03420578824586, 775.2583700396634,
+    -1343.7790541647805, 1407.2315574641934, -872.8761164490472, 297.2703747461841,
+    -43.03091302160342)
 _W = _LOAD_COEFFICIENTS
 _T = _SHEAR_COEFFICIENTS
 _S = _SQUEEZE_COEFFICIENTS
+_R = _ROLLING_COEFFICIENTS
 
 
 @njit(cache=True, fastmath=_FASTMATH, inline="always", error_model="numpy")
@@ -140,6 +155,14 @@ def starved_squeeze_factor(rho):
     return t * t * t * _poly12(_S, t)
 
 
+@njit(cache=True, fastmath=_FASTMATH, inline="always", error_model="numpy")
+def starved_rolling_factor(rho):
+    """Phi_rolling(rho): rolling force of the starved cylinder over the flooded one."""
+    t = _meniscus_variable(rho)
+    t2 = t * t
+    return t2 * t2 * t * _poly12(_R, t)
+
+
 # ---- the closed forms (plain Python; the reference of the fits and of the tests) ------
 
 def _exit_residual(xe: float, gamma_in: float) -> float:
@@ -171,6 +194,20 @@ def starved_martin_exact(oil_ratio: float) -> tuple[float, float, float, float]:
     return xe, load / FLOODED_LOAD_INTEGRAL, shear, squeeze
 
 
-__all__ = ["FLOODED_EXIT", "FLOODED_LOAD_INTEGRAL", "FLOODED_SHEAR_INTEGRAL",
-           "starved_load_factor", "starved_load_factor_derivatives", "starved_shear_factor",
-           "starved_squeeze_factor", "starved_martin_exact"]
+def starved_rolling_exact(oil_ratio: float) -> float:
+    """Closed-form Phi_rolling at h_oil/h0 = ``oil_ratio`` (> 1; ``inf`` flooded): the
+    integral of (h/2) dp/dx from the meniscus to the exit over the flooded one."""
+    if not oil_ratio > 1.0:
+        return 0.0
+    xe = starved_martin_exact(oil_ratio)[0]
+    g_in = -math.atan(math.sqrt(oil_ratio - 1.0)) if math.isfinite(oil_ratio) else -math.pi / 2
+
+    def primitive(g: float) -> float:
+        return (1.0 - xe * xe) * g / 2 - (1.0 + xe * xe) * math.sin(2 * g) / 4
+    return (primitive(math.atan(xe)) - primitive(g_in)) / FLOODED_ROLLING_INTEGRAL
+
+
+__all__ = ["FLOODED_EXIT", "FLOODED_LOAD_INTEGRAL", "FLOODED_ROLLING_INTEGRAL",
+           "FLOODED_SHEAR_INTEGRAL", "starved_load_factor", "starved_load_factor_derivatives",
+           "starved_martin_exact", "starved_rolling_exact", "starved_rolling_factor",
+           "starved_shear_factor", "starved_squeeze_factor"]

@@ -9,7 +9,7 @@ import numpy as np
 from ..contact.drag import mixture_density, mixture_viscosity
 from ..contact.hertz import palmgren_stiffness
 from ..contact.film import formula_code
-from ..contact.line_contact import (ROLLING_EHL, ROLLING_FILM, ROLLING_NONE,
+from ..contact.line_contact import (ROLLING_EHL, ROLLING_FILM, ROLLING_NONE, SQUEEZE_FILMS,
                                     line_contact_parameters)
 from ..contact.traction import FRICTION_COULOMB, FRICTION_LIMITING_SHEAR, FRICTION_TRACTION
 from ..contact.viscosity import oil_dynamic_viscosity
@@ -36,24 +36,39 @@ def wall_segment_block(p: BearingParameters, g: DerivedGeometry,
 
     The plane-to-edge blend ends at the contact angle theta_b on the round where the
     flat leaves the film's reach: the arc rho theta_b from the round's tangency equals
-    sqrt(2 R_e h_c), the half-width over which the roller-round gap stays below the
-    pocket film cut-off h_c (docs/MODEL.md section 3.1); at most 90 degrees.
+    sqrt(2 R_e h_x), the half-width over which the roller-round gap stays below the
+    pocket film's extent h_x (docs/MODEL.md section 3.1); at most 90 degrees. h_x is the
+    supply layer when the films are starved, the pocket cut-off otherwise; the round is
+    skipped beyond the same extent.
     """
     rho = p.pocket.edge_radius
     walls = wall_segments(g.wall_normals, offsets, g.pitch_radius, p.cage.inner_diameter / 2,
                           p.cage.outer_diameter / 2, rho)
-    reach = math.sqrt(2.0 * edge_equivalent_radius(g.roller_radius, rho)
-                      * p.contact.film_cutoff_pocket)
+    extent = pocket_film_extent(p)
+    reach = math.sqrt(2.0 * edge_equivalent_radius(g.roller_radius, rho) * extent)
     theta_b = min(reach / rho, 0.5 * math.pi)
     block = np.zeros((4, L.WALL_SEGMENT_WIDTH))
     block[:, L.WS_ALONG_T:L.WS_ALONG_R + 1] = walls.along
-    block[:, L.WS_START] = walls.start
+    # walls b and d start just after their vertex: where a and b (c and d) lie on one line,
+    # as in the straight pocket (vertex at the foot of the pocket centre, lambda = 0 to
+    # round-off, snapped to 0), a roller exactly there meets only the outer wall, not both
+    start = np.where(np.abs(walls.start) < 1e-12, 0.0, walls.start)
+    start[1::2] = np.nextafter(start[1::2], math.inf)
+    block[:, L.WS_START] = start
     block[:, L.WS_END] = walls.end
     block[:, L.WS_EDGE_T:L.WS_EDGE_R + 1] = walls.edge_centre
     block[:, L.WS_BLEND] = 1.0 / math.sin(theta_b)
     block[:, L.WS_EDGE_RADIUS] = rho
-    block[:, L.WS_EDGE_REACH2] = (g.roller_radius + rho + p.contact.film_cutoff_pocket) ** 2
+    block[:, L.WS_EDGE_REACH2] = (g.roller_radius + rho + extent) ** 2
     return block.ravel()
+
+
+def pocket_film_extent(p: BearingParameters) -> float:
+    """The largest gap at which a roller-pocket film acts (m): the inlet meniscus of the
+    supply layer when the films are starved, the pocket cut-off otherwise."""
+    if p.contact.film_extent == "starved":
+        return p.lubricant.inlet_oil_layer
+    return p.contact.film_cutoff_pocket
 
 
 def kernel_parameters(p: BearingParameters, g: DerivedGeometry, *,
@@ -90,7 +105,8 @@ def kernel_parameters(p: BearingParameters, g: DerivedGeometry, *,
             limiting_shear_coefficient=c.limiting_shear_coefficient,
             composite_roughness=roughness, boundary_friction_coefficient=boundary,
             rolling_resistance=rolling, film_extent=c.film_extent,
-            inlet_oil_layer=oil.inlet_oil_layer, starvation_exponent=c.starvation_exponent)
+            inlet_oil_layer=oil.inlet_oil_layer, starvation_exponent=c.starvation_exponent,
+            squeeze_coefficient=SQUEEZE_FILMS[c.squeeze_film])
 
     raceway = (c.film_cutoff_raceway, c.composite_roughness_raceway,
                c.boundary_friction_coefficient)

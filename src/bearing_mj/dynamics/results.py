@@ -56,6 +56,11 @@ class DynamicsResult:
     #: whirl, orbit, speed fluctuation and class over the window (cage_motion); computed
     #: from the time series when not given, None without a window
     cage: CageMotion | None = None
+    #: peak Hertz pressure of inner_race, outer_race, wall_a..wall_d over the window (MPa;
+    #: the races at their largest recorded force, each wall at its peak force)
+    peak_contact_pressure_MPa: dict[str, float] = field(default_factory=dict)
+    #: "ok", or which contacts left the elastic law (dynamics.validity)
+    validity: str = "ok"
 
     def __post_init__(self):
         if isinstance(self.cage, dict):
@@ -130,6 +135,11 @@ class DynamicsResult:
             s = self.walls[w]
             lines.append(f"    wall {w}           {s.peak_force_N:8.2f} / {s.mean_force_N:8.2f}"
                          f" / {s.collision_count} ({s.collision_frequency_Hz:.0f} Hz)")
+        if self.peak_contact_pressure_MPa:
+            lines.append("  peak Hertz (MPa)   " + ", ".join(
+                f"{k.replace('_', ' ')} {v:.0f}" for k, v in self.peak_contact_pressure_MPa.items()))
+        if self.validity != "ok":
+            lines.append(f"  validity           {self.validity}")
         c = self.cage
         if c is not None:
             lines.append(f"  cage orbit         {c.orbit_class or 'unclassified'}, radius "

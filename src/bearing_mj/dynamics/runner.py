@@ -39,6 +39,7 @@ from .kernel_parameters import kernel_parameters
 from .resets import ChunkStart, report_reset
 from .results import DynamicsResult, WallStatistics
 from .settling import FastSettling, balance_spins, shift_slow_modes
+from .validity import contact_validity, edge_walls, peak_contact_pressures
 
 #: Steps per mj_step call (one Python round trip per chunk): 1 ms at 2 us.
 DEFAULT_CHUNK_STEPS = 500
@@ -393,6 +394,10 @@ class Simulation:
                 peak_force_N=float(s[L.S_PEAK_FORCE + i]),
                 mean_force_N=float(s[L.S_CONTACT_FORCE_SUM + i] / samples) if samples else 0.0,
                 collision_count=count, collision_frequency_Hz=count / span)
+        races = {name: float(np.max(timeseries[f"{name}_max"])) for name in
+                 ("inner_race", "outer_race")}
+        pressures = peak_contact_pressures(p, self.geometry,
+                                           {w: v.peak_force_N for w, v in walls.items()}, races)
         return DynamicsResult(
             status=status, message=message, speed_rpm=p.operating.speed * 30 / math.pi,
             load_N=p.operating.radial_load, settle_time_s=settle_time,
@@ -405,7 +410,9 @@ class Simulation:
             drive_power_W=float(drive / span), power_balance_error=float(balance),
             steps=steps, wall_time_s=wallclock.perf_counter() - started,
             slip_history=history, timeseries=timeseries,
-            guide_radial_clearance_um=self.geometry.guide_radial_clearance * 1e6)
+            guide_radial_clearance_um=self.geometry.guide_radial_clearance * 1e6,
+            peak_contact_pressure_MPa={k: v / 1e6 for k, v in pressures.items()},
+            validity=contact_validity(p, pressures, edge_walls(p, self.geometry)))
 
 
 def simulate(params: BearingParameters, duration: float | None = None,

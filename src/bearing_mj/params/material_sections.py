@@ -18,6 +18,9 @@ class Material:
     thermal_expansion: float = quantity("per_K", "linear expansion coefficient Gamma")
     thermal_conductivity: float = quantity("W_mK", "thermal conductivity k")
     specific_heat: float = quantity("J_kgK", "specific heat capacity c")
+    yield_strength: float = quantity(
+        "MPa", "yield strength Y (0.2 % proof); a contact whose peak Hertz pressure exceeds "
+        "1.67 Y of the softer body is flagged outside the elastic law")
 
 
 @dataclass(frozen=True)

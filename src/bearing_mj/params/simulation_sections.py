@@ -43,6 +43,9 @@ class ContactModel:
     rolling_resistance: str = plain(
         'rolling force of the films: "film" (rigid-isoviscous on the film side, EHL on the '
         'contact side), "ehl" (the EHL part only) or "none"')
+    squeeze_film: str = plain(
+        'squeeze-film coefficient of the rigid cylinder: "reynolds" (3 pi sqrt 2, from '
+        'Reynolds\' equation) or "paper" (3 pi / sqrt 2, eq. 10 as printed)')
     hunt_crossley_damping: float = quantity(
         "s_m", "Hunt-Crossley factor alpha_h: F = K d^(10/9) (1 + alpha_h d_dot)"
     )

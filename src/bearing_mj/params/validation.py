@@ -16,6 +16,7 @@ from .units import from_si, toml_key
 FILM_FORMULAS = ("pan-hamrock", "dowson-higginson")
 FRICTION_MODELS = ("limiting-shear", "traction-curve")
 ROLLING_RESISTANCES = ("film", "ehl", "none")
+SQUEEZE_FILMS = ("reynolds", "paper")
 FILM_EXTENTS = ("starved", "cutoff")
 #: Load exponents n of the film formulas (h ~ Q^-n; contact/film.py): the starved-film
 #: exponent must stay below 1/(2 n) (docs/MODEL.md section 8.3.6).
@@ -80,7 +81,7 @@ def _check_signs(p: Any) -> None:
     for m in ("ring", "roller", "cage"):
         _positive(p, f"materials.{m}", ("youngs_modulus", "poisson_ratio", "density",
                                         "thermal_expansion", "thermal_conductivity",
-                                        "specific_heat"))
+                                        "specific_heat", "yield_strength"))
         mat = p.materials.__getattribute__(m)
         if not mat.poisson_ratio < 0.5:
             raise fail(mat, f"materials.{m}", "poisson_ratio", "must be below 0.5")
@@ -105,6 +106,7 @@ def _check_choices(p: Any) -> None:
         (p.contact, "contact", "film_formula", FILM_FORMULAS),
         (p.contact, "contact", "friction_model", FRICTION_MODELS),
         (p.contact, "contact", "rolling_resistance", ROLLING_RESISTANCES),
+        (p.contact, "contact", "squeeze_film", SQUEEZE_FILMS),
         (p.contact, "contact", "film_extent", FILM_EXTENTS),
         (p.solver, "solver", "integrator", INTEGRATORS),
         (p.solver, "solver", "settle", SETTLE_METHODS),

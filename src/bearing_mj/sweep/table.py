@@ -29,6 +29,7 @@ import pyarrow as pa
 import pyarrow.csv as pacsv
 import pyarrow.parquet as pq
 
+from ..dynamics.validity import combine_validity
 from ..geometry.pocket import WALLS
 from .keys import LOAD_KEY, SPEED_KEY
 
@@ -65,6 +66,8 @@ def dynamics_columns(result: Any, prefix: str = "") -> dict[str, Any]:
     for source, watts in result.losses_W.items():
         out[f"loss_{source}_W"] = watts
     out.update(cage_columns(result.cage))
+    out.update({f"peak_hertz_{k}_MPa": v for k, v in result.peak_contact_pressure_MPa.items()})
+    out["contact_validity"] = result.validity
     out["steps"] = result.steps
     return {prefix + k: _finite(v) for k, v in out.items()}
 
@@ -105,8 +108,9 @@ def point_row(point: Any, outcome: Any, base: Any) -> dict[str, Any]:
         row.update(coupling_converged=result.converged, coupling_iterations=result.iterations,
                    dynamics_runs=result.dynamics_runs)
         thermal = result.thermal
-        # "ok", or which oil or contact temperature left its viscosity law's range
-        row.update(validity=thermal.get("validity"),
+        # "ok", or which oil or contact temperature left its viscosity law's range, and
+        # which contact of the coupled run left the elastic law
+        row.update(validity=combine_validity(thermal.get("validity"), result.coupled.validity),
                    simulated_time_s=_finite(thermal.get("simulated_time_s")),
                    oil_outlet_temperature_C=_finite(thermal.get("oil_outlet_temperature_C")),
                    heat_to_oil_W=_finite(thermal.get("heat_to_oil_W")))
@@ -117,6 +121,7 @@ def point_row(point: Any, outcome: Any, base: Any) -> dict[str, Any]:
         row.update(dynamics_columns(result.uncoupled, prefix="uncoupled_"))
     else:
         row.update(dynamics_columns(result))
+        row["validity"] = result.validity
     return row
 
 

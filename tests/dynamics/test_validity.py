@@ -1,0 +1,69 @@
+"""The elastic-validity flag of a dynamics run (bearing_mj.dynamics.validity)."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from bearing_mj.dynamics.kernel_parameters import edge_equivalent_radius
+from bearing_mj.dynamics.validity import (ELASTIC, contact_validity, edge_walls,
+                                          peak_contact_pressures, yield_onset_pressure)
+from bearing_mj.geometry.derived import derive_geometry
+
+
+@pytest.fixture(scope="module")
+def bearing(default_params):
+    return default_params, derive_geometry(default_params)
+
+
+def hertz(force, radius, length, e_prime):
+    """p0 = sqrt(F E' / (2 pi R l)) (E' = 2 E*), by hand."""
+    return math.sqrt(force * e_prime / (2 * math.pi * radius * length))
+
+
+def test_the_default_v_pockets_rollers_meet_every_wall_on_its_edge(bearing):
+    p, g = bearing
+    assert edge_walls(p, g) == ("a", "b", "c", "d")
+    straight = p.replace(**{"pocket.alpha": math.pi / 2, "pocket.beta": math.pi / 2})
+    assert edge_walls(straight, derive_geometry(straight)) == ()
+
+
+def test_pressures_by_hand(bearing):
+    p, g = bearing
+    walls = {"a": 0.0, "b": 311.0, "c": 0.0, "d": 40.0}
+    out = peak_contact_pressures(p, g, walls, {"inner_race": 500.0, "outer_race": 0.0})
+    r_edge = edge_equivalent_radius(g.roller_radius, p.pocket.edge_radius)
+    assert out["wall_b"] == pytest.approx(hertz(311.0, r_edge, g.roller_length,
+                                                g.e_reduced_cage), rel=1e-9)
+    assert 2.3e9 < out["wall_b"] < 2.45e9  # the 2.4 GPa of docs/MODEL.md section 3.1
+    assert out["inner_race"] == pytest.approx(hertz(500.0, g.inner_equivalent_radius,
+                                                    g.roller_length, g.e_reduced_ring), rel=1e-9)
+    assert out["wall_a"] == out["outer_race"] == 0.0
+
+
+def test_the_flag_names_the_contact_and_the_limit(bearing):
+    p, g = bearing
+    limit = yield_onset_pressure(p.materials.cage.yield_strength,
+                                 p.materials.roller.yield_strength)
+    assert limit == pytest.approx(1.67 * 1150e6)
+    low = peak_contact_pressures(p, g, dict(a=0.0, b=50.0, c=0.0, d=0.0),
+                                 {"inner_race": 500.0, "outer_race": 300.0})
+    assert contact_validity(p, low, edge_walls(p, g)) == ELASTIC
+    high = peak_contact_pressures(p, g, dict(a=0.0, b=1300.0, c=0.0, d=0.0),
+                                  {"inner_race": 500.0, "outer_race": 300.0})
+    flag = contact_validity(p, high, edge_walls(p, g))
+    assert flag.startswith("peak Hertz pressure above the yield onset")
+    assert "pocket wall b (edge) 4.8" in flag and "1.92 GPa" in flag
+    assert "race" not in flag.split(":")[1]
+    # a softer cage material moves the limit: the flag follows the parameter
+    soft = p.replace(**{"materials.cage.yield_strength": 20e6})
+    assert "pocket wall b (edge)" in contact_validity(soft, low, edge_walls(p, g))
+
+
+def test_a_failed_contact_force_is_not_called_elastic_or_plastic(bearing):
+    p, g = bearing
+    out = peak_contact_pressures(p, g, dict(a=math.nan, b=0.0, c=0.0, d=0.0),
+                                 {"inner_race": math.nan, "outer_race": 0.0})
+    assert math.isnan(out["wall_a"]) and math.isnan(out["inner_race"])
+    assert contact_validity(p, out) == ELASTIC
