@@ -33,6 +33,7 @@ VARIATIONS = [
      ["0.05 um", "0.20 um"]),
     ("rolling force of the films", "contact.rolling_resistance", ["ehl", "none"],
      ["EHL only", "none"]),
+    ("squeeze-film coefficient", "contact.squeeze_film", ["paper"], ["paper's 3 pi/sqrt 2"]),
     ("mixture swirl ratio", "lubricant.cavity_swirl_ratio", [0.25, 0.75], ["0.25", "0.75"]),
     ("oil fraction in the cavity", "lubricant.cavity_oil_fraction", [0.01, 0.05], ["1 %", "5 %"]),
     ("pocket edge radius", "pocket.edge_radius", [0.15e-3, 0.6e-3], ["0.15 mm", "0.6 mm"]),
@@ -44,9 +45,10 @@ VARIATIONS = [
 ]
 #: A variation that moves the slip by more than this is flagged as first-order.
 FIRST_ORDER_SLIP = 0.05
-#: Measurement window of every run of the study (cage revolutions): 5 instead of the
-#: default 10, measured to give the same slip, drive power and peak wall force at both
-#: nominal points (docs/uncertainty.md), at half the steps.
+#: Longest measurement window of every run of the study (cage revolutions): 5 instead of
+#: the default 10, measured to give the same slip, drive power and peak wall force at both
+#: nominal points (docs/uncertainty.md), at half the steps; the window ends earlier (from
+#: solver.window_min_revolutions on) once its standard errors allow.
 WINDOW_REVOLUTIONS = 5.0
 
 
@@ -83,16 +85,21 @@ def main() -> None:
              f"24000 r/min, {args.load_n:g} N; each variation warm-started from the settled "
              "baseline, settled again (docs/MODEL.md section 7) and measured. These are the "
              "modelling parameters the paper does not fix (ASSUMPTION in docs/MODEL.md "
-             f"section 1). Window: {WINDOW_REVOLUTIONS:g} cage revolutions. **bold**: the "
+             f"section 1). Window: {base.solver.window_min_revolutions:g} to "
+             f"{WINDOW_REVOLUTIONS:g} cage revolutions (it ends once the slip's standard "
+             f"error is below {base.solver.window_slip_error:g}; docs/MODEL.md section 7), "
+             "the standard error after the slip. **bold**: the "
              f"slip moves by more than {FIRST_ORDER_SLIP}.", "",
              "| parameter | value | status | cage slip | change | peak wall force (N) | "
-             "collisions | drive power (W) |", "|---|---|---|---|---|---|---|---|"]
+             "collisions | drive power (W) | validity |", "|---|---|---|---|---|---|---|---|---|"]
     for label, text, r, pk, c in rows:
         change = "" if not text else f"{r.cage_slip_rate - s0:+.4f}"
         if text and abs(r.cage_slip_rate - s0) > FIRST_ORDER_SLIP:
             change = f"**{change}**"
-        lines.append(f"| {label} | {text} | {r.status} | {r.cage_slip_rate:.4f} | {change} | "
-                     f"{pk:.2f} | {c} | {r.drive_power_W:.0f} |")
+        error = (f" ± {r.cage_slip_stderr:.4f}" if r.cage_slip_stderr is not None else "")
+        validity = "ok" if r.validity == "ok" else "outside: " + r.validity.split(": ", 1)[-1]
+        lines.append(f"| {label} | {text} | {r.status} | {r.cage_slip_rate:.4f}{error} | "
+                     f"{change} | {pk:.2f} | {c} | {r.drive_power_W:.0f} | {validity} |")
     (DOCS / f"sensitivity_{args.load_n:g}N.md").write_text("\n".join(lines) + "\n")
 
 

@@ -49,16 +49,10 @@ def settled_then_continued(params):
     return settled, on.run(CONTINUATION_S)
 
 
-@pytest.mark.parametrize("load_N", [
-    100.0,
-    # Known defect (session 4, left open on the speed issue): with the finite pocket walls
-    # the 900 N cage runs pinned at 0.82 of its guide clearance with 7 kHz of edge
-    # contacts (docs/MODEL.md section 3.1) and its slip wanders: the settled slip drifts
-    # by 0.010 over the next 0.3 s, twice the tolerance. Strict: a fix makes this fail.
-    pytest.param(900.0, marks=pytest.mark.xfail(
-        strict=True, reason="900 N cage pinned on the pocket edges: slip drifts 0.010 "
-                            "in 0.3 s after the fast settle (open defect)")),
-])
+# 900 N was a strict xfail in session 4 (drift 0.010 with the cage pinned on the pocket
+# edges); with the starved rolling factor and the Reynolds squeeze (session 5) it drifts
+# 0.0034 in 0.3 s
+@pytest.mark.parametrize("load_N", [100.0, 900.0])
 def test_fast_settling_is_settled_within_a_tenth_of_a_second(default_params, load_N):
     p = default_params.replace(**{"operating.radial_load": load_N})
     assert p.solver.settle == "fast"
@@ -71,6 +65,35 @@ def test_fast_settling_is_settled_within_a_tenth_of_a_second(default_params, loa
           f"{continued.cage_slip_rate:.4f}")
     assert drift < p.solver.steady_slip_tolerance
     assert math.isfinite(continued.drive_power_W)
+    check_window(settled, p)
+
+
+def check_window(result, params):
+    """The window ran whole cage revolutions, ended as soon as the standard errors of its
+    block means allowed (or at the longest), and reports those errors: recomputed here
+    from the recorded cage angle and drive power of each step."""
+    s = params.solver
+    n = result.window_revolutions
+    assert s.window_min_revolutions <= n <= s.window_revolutions
+    ts = result.timeseries
+    blocks = np.array_split(np.arange(len(ts["time"])), n)
+    assert len({len(b) for b in blocks}) == 1  # equal blocks of one revolution each
+    dt = s.timestep
+    start_angle = ts["cage_angle"][0] - ts["cage_speed"][0] * dt  # the window's first step
+    ends = np.r_[start_angle, [ts["cage_angle"][b[-1]] for b in blocks]]
+    span = len(blocks[0]) * dt
+    ideal = result.ideal_cage_speed_rpm * math.pi / 30
+    slips = 1.0 - np.diff(ends) / span / ideal
+    powers = np.array([ts["drive_power"][b].mean() for b in blocks])
+    revolution = 2 * math.pi / (np.diff(ends)[0] / span)
+    assert span == pytest.approx(revolution, rel=0.02)
+    slip_error = slips.std(ddof=1) / math.sqrt(n)
+    power_error = powers.std(ddof=1) / math.sqrt(n) / abs(powers.mean())
+    assert result.cage_slip_stderr == pytest.approx(slip_error, rel=0.05, abs=2e-5)
+    assert result.drive_power_stderr == pytest.approx(power_error, rel=0.05, abs=1e-4)
+    if n < s.window_revolutions:  # ended early: both errors were small enough
+        assert result.cage_slip_stderr <= s.window_slip_error
+        assert result.drive_power_stderr <= s.window_power_error
 
 
 @pytest.mark.slow

@@ -125,9 +125,14 @@ def _predicted_slip(runs: list[RunLosses], log_viscosity: float,
 
 
 def _shortened(params: BearingParameters) -> BearingParameters:
-    """``params`` with ``FIRST_WINDOW_FRACTION`` of its measurement window."""
-    return params.replace(**{"solver.window_revolutions":
-                             FIRST_WINDOW_FRACTION * params.solver.window_revolutions})
+    """``params`` with ``FIRST_WINDOW_FRACTION`` of its measurement window (its longest
+    and its shortest, the shortest at least the two revolutions of a standard error)."""
+    s = params.solver
+    longest = max(FIRST_WINDOW_FRACTION * s.window_revolutions, min(2.0, s.window_revolutions))
+    shortest = min(s.window_min_revolutions, max(2.0, FIRST_WINDOW_FRACTION
+                                                  * s.window_min_revolutions), longest)
+    return params.replace(**{"solver.window_revolutions": longest,
+                             "solver.window_min_revolutions": shortest})
 
 
 def _deformations(d) -> tuple[dict[str, float], dict[str, float]]:

@@ -61,6 +61,12 @@ class DynamicsResult:
     peak_contact_pressure_MPa: dict[str, float] = field(default_factory=dict)
     #: "ok", or which contacts left the elastic law (dynamics.validity)
     validity: str = "ok"
+    #: whole cage revolutions the window measured, and the standard errors of its mean
+    #: slip and (relative) drive power from their one-revolution block means (None: a
+    #: run of fixed duration, or fewer than two blocks)
+    window_revolutions: int | None = None
+    cage_slip_stderr: float | None = None
+    drive_power_stderr: float | None = None
 
     def __post_init__(self):
         if isinstance(self.cage, dict):
@@ -123,9 +129,13 @@ class DynamicsResult:
             f"  operating point    {self.speed_rpm:.0f} r/min, {self.load_N:g} N",
             f"  settled at         " + (f"{self.settle_time_s:.3f} s" if self.settle_time_s
                                         is not None else "not settled"),
-            f"  window             {self.window_start_s:.3f}-{self.window_end_s:.3f} s",
-            f"  cage slip rate     {self.cage_slip_rate:.4f} (cage {self.cage_speed_rpm:.0f}"
-            f" r/min, ideal {self.ideal_cage_speed_rpm:.0f} r/min)",
+            f"  window             {self.window_start_s:.3f}-{self.window_end_s:.3f} s"
+            + (f" ({self.window_revolutions} cage revolutions)" if self.window_revolutions
+               else ""),
+            f"  cage slip rate     {self.cage_slip_rate:.4f}"
+            + (f" +- {self.cage_slip_stderr:.4f}" if _known(self.cage_slip_stderr) else "")
+            + f" (cage {self.cage_speed_rpm:.0f} r/min, ideal {self.ideal_cage_speed_rpm:.0f}"
+            " r/min)",
             f"  drive power        {self.drive_power_W:.1f} W, balance error "
             f"{self.power_balance_error:.2e}",
             "  losses (W)         " + ", ".join(f"{k} {v:.1f}" for k, v in self.losses_W.items()),
@@ -180,6 +190,10 @@ class DynamicsResult:
             fig.savefig(path, dpi=120)
             plt.close(fig)
         return fig
+
+
+def _known(value: float | None) -> bool:
+    return value is not None and math.isfinite(value)
 
 
 def _nan_for_none(values: dict[str, Any], cls: type) -> dict[str, Any]:

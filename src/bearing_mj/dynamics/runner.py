@@ -17,6 +17,7 @@ computed (after a reset, the state at the start of the chunk). Ctrl-C during a r
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time as wallclock
 from dataclasses import dataclass, field
@@ -264,9 +265,12 @@ class Simulation:
                 message = (f"the cage slip did not settle within {limit:.3f} s "
                            f"(solver.max_duration_s); the window is measured anyway")
             revolution = 2 * math.pi / max(abs(self.data.qvel[4]), 1e-9)
-            window_steps = int(math.ceil(p.solver.window_revolutions * revolution / dt))
+            block_steps = max(int(math.ceil(revolution / dt)), 1)
+            blocks = WindowBlocks(self, math.ceil(p.solver.window_min_revolutions - 1e-9),
+                                  math.ceil(p.solver.window_revolutions - 1e-9))
         else:
-            window_steps = int(round(duration / dt))
+            block_steps = int(round(duration / dt))
+            blocks = None
             message = f"ran {duration:g} s from the start state, all of it measured"
 
         window = _Window(self.data.time, self.data.qpos[4],
@@ -274,18 +278,24 @@ class Simulation:
                          self.mechanical_energy())
         self._reset_statistics()
         self._so_far = (window, history, settle_time)
-        done = 0
-        while done < window_steps:
-            n = min(self.chunk_steps, window_steps - done)
-            window.rows.append(self.step(n, record=True))
-            done += n
-            steps += n
-            if progress:
-                progress(self.data.time, "measuring", history[-1][1] if history else 0.0)
-            if self.diverged():
-                return self._result(window, history, settle_time, "diverged",
-                                    self.divergence_message(), steps, started)
-        return self._result(window, history, settle_time, status, message, steps, started)
+        while True:
+            done = 0
+            while done < block_steps:
+                n = min(self.chunk_steps, block_steps - done)
+                window.rows.append(self.step(n, record=True))
+                done += n
+                steps += n
+                if progress:
+                    progress(self.data.time, "measuring", history[-1][1] if history else 0.0)
+                if self.diverged():
+                    return self._result(window, history, settle_time, "diverged",
+                                        self.divergence_message(), steps, started)
+            if blocks is None or blocks.close_block():
+                break
+        result = self._result(window, history, settle_time, status, message, steps, started)
+        if blocks is not None:
+            result = dataclasses.replace(result, **blocks.errors())
+        return result
 
     def _steps_since(self, t0: float) -> int:
         return int(round((self.data.time - t0) / self.params.solver.timestep))
@@ -413,6 +423,63 @@ class Simulation:
             guide_radial_clearance_um=self.geometry.guide_radial_clearance * 1e6,
             peak_contact_pressure_MPa={k: v / 1e6 for k, v in pressures.items()},
             validity=contact_validity(p, pressures, edge_walls(p, self.geometry)))
+
+
+class WindowBlocks:
+    """The measurement window as whole cage revolutions (blocks), and when it may end.
+
+    After each block the window-mean cage slip and drive power and their standard
+    errors are estimated from the block means (batch means: std / sqrt(n) over the n
+    blocks). The window ends at the first block from ``shortest`` on at which both are
+    known to ``solver.window_slip_error`` and ``solver.window_power_error`` (relative),
+    and at ``longest`` blocks whatever they are (docs/MODEL.md section 7).
+    """
+
+    def __init__(self, sim: "Simulation", shortest: int, longest: int):
+        self.sim = sim
+        self.shortest = shortest
+        self.longest = max(longest, shortest)
+        self.slips: list[float] = []
+        self.powers: list[float] = []
+        self._mark = self._now()
+
+    def _now(self) -> tuple[float, float, float]:
+        sim = self.sim
+        return sim.data.time, float(sim.data.qpos[4]), float(sim.energies()[L.E_DRIVE])
+
+    def close_block(self) -> bool:
+        """Take the block just run; whether the window ends here."""
+        (t0, a0, e0), now = self._mark, self._now()
+        self._mark = now
+        span = now[0] - t0
+        ideal = self.sim.ideal_cage_speed
+        self.slips.append(cage_slip_ratio((now[1] - a0) / span, ideal) if ideal > 0
+                          else math.nan)
+        self.powers.append((now[2] - e0) / span)
+        n = len(self.slips)
+        if n >= self.longest:
+            return True
+        if n < self.shortest:
+            return False
+        slip_error, power_error = self._standard_errors()
+        s = self.sim.params.solver
+        return slip_error <= s.window_slip_error and power_error <= s.window_power_error
+
+    def _standard_errors(self) -> tuple[float, float]:
+        n = len(self.slips)
+        if n < 2:
+            return math.nan, math.nan
+        slip = float(np.std(self.slips, ddof=1)) / math.sqrt(n)
+        mean_power = abs(float(np.mean(self.powers)))
+        power = (float(np.std(self.powers, ddof=1)) / math.sqrt(n) / mean_power
+                 if mean_power > 0 else math.inf)
+        return slip, power
+
+    def errors(self) -> dict[str, float]:
+        """The window's block count and its standard errors, as DynamicsResult fields."""
+        slip, power = self._standard_errors()
+        return {"window_revolutions": len(self.slips), "cage_slip_stderr": slip,
+                "drive_power_stderr": power}
 
 
 def simulate(params: BearingParameters, duration: float | None = None,

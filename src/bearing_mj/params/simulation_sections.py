@@ -80,7 +80,19 @@ class Solver:
         "steady when the running cage slip moves less than this over the check span"
     )
     steady_check_revolutions: float = plain("cage revolutions in the steady-state check span")
-    window_revolutions: float = plain("cage revolutions in the measurement window")
+    window_revolutions: float = plain(
+        "cage revolutions in the measurement window, at most (all of them when "
+        "window_min_revolutions equals it)")
+    window_min_revolutions: float = plain(
+        "fewest cage revolutions of the window: it ends at the first whole revolution from "
+        "here on at which the window-mean slip and drive power are known to "
+        "window_slip_error and window_power_error")
+    window_slip_error: float = plain(
+        "standard error of the window-mean cage slip at which the window may end (of the "
+        "one-revolution block means)")
+    window_power_error: float = plain(
+        "standard error of the window-mean drive power, relative to it, at which the window "
+        "may end")
     max_duration: float = quantity("s", "simulated time after which a run that has not settled stops")
     penetration_limit: float = quantity(
         "um", "overlap of two surfaces beyond which a run is declared diverged")

@@ -96,7 +96,12 @@ def _check_signs(p: Any) -> None:
     _at_least(p, "operating", "speed", 0.0)
     _at_least(p, "operating", "radial_load", 0.0)
     _positive(p, "solver", ("timestep", "steady_slip_tolerance", "steady_check_revolutions",
-                            "window_revolutions", "max_duration", "penetration_limit"))
+                            "window_revolutions", "max_duration", "penetration_limit",
+                            "window_slip_error", "window_power_error"))
+    if not 2.0 <= p.solver.window_min_revolutions <= p.solver.window_revolutions:
+        raise fail(p.solver, "solver", "window_min_revolutions",
+                   "must lie in [2, solver.window_revolutions] (two one-revolution blocks "
+                   "give the first standard error)")
     if p.solver.timestep > 1e-3:
         raise fail(p.solver, "solver", "timestep", "must be at most 1000 us (contacts are stiff)")
 
