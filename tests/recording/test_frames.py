@@ -99,3 +99,48 @@ def test_the_physics_and_the_cli_do_not_import_rerun():
                          timeout=120)
     assert out.returncode == 0, out.stderr
     assert out.stdout.strip() == "[]"
+
+
+def test_an_edge_contacts_arrow_starts_on_the_edge_round(default_params):
+    """The default V pocket: a roller pushed towards wall b meets b's rounded inner edge
+    (docs/MODEL.md section 3.1); its arrow starts where the kernel's normal, from the
+    roller's centre to the round's centre, leaves the roller, not on b's plane."""
+    from bearing_mj.dynamics.kernel_parameters import kernel_parameters
+    from bearing_mj.geometry.derived import derive_geometry
+    from bearing_mj.geometry.pocket import wall_segments
+
+    p = default_params
+    g = derive_geometry(p)
+    z, rho = g.roller_count, p.pocket.edge_radius
+    walls = wall_segments(g.wall_normals, g.wall_offsets, g.pitch_radius,
+                          p.cage.inner_diameter / 2, p.cage.outer_diameter / 2, rho)
+    o = walls.edge_centre[1]                       # wall b's round, pocket frame (t, r)
+    toward = o / np.linalg.norm(o)
+    centre = o - (g.roller_radius + rho + 2e-6) * toward   # 2 um from the round
+    ts = {"cage_x": np.array([3e-6]), "cage_y": np.array([-2e-6])}
+    ts.update({f"qpos_{i:03d}": np.zeros(1) for i in range(5 + 3 * z)})
+    ts["qpos_004"] = np.array([0.3])               # cage angle
+    theta = 0.3 + g.pocket_angles[0]
+    radial = np.array([math.cos(theta), math.sin(theta)])
+    tangential = np.array([-math.sin(theta), math.cos(theta)])
+    world = (np.array([3e-6, -2e-6]) + g.pitch_radius * radial + centre[0] * tangential
+             + centre[1] * radial)
+    start = g.pitch_radius * np.array([math.cos(g.pocket_angles[0]),
+                                       math.sin(g.pocket_angles[0])])
+    ts["qpos_005"], ts["qpos_006"] = np.array([world[0] - start[0]]), np.array([world[1] - start[1]])
+    for k in range(z):
+        for w in "abcd":
+            ts[f"pocket_{k:02d}_wall_{w}"] = np.zeros(1)
+            ts[f"pocket_{k:02d}_wall_{w}_contact"] = np.zeros(1)
+    ts["pocket_00_wall_b"] = np.array([50.0])
+    params = kernel_parameters(p, g)
+    arrows = frames.contact_arrows(ts, g, np.array([0]), scale_m_per_N=1e-4,
+                                   kernel_params=params)
+    assert arrows.counts.tolist() == [1]
+    n = toward[0] * tangential + toward[1] * radial
+    np.testing.assert_allclose(arrows.origins[0, :2], world + g.roller_radius * n, atol=1e-12)
+    np.testing.assert_allclose(arrows.vectors[0, :2], -50.0 * n * 1e-4, rtol=1e-9)
+    # on the plane it would point along b's normal, 10 degrees away from the edge's
+    plane = frames.contact_arrows(ts, g, np.array([0]), scale_m_per_N=1e-4)
+    cos_angle = plane.vectors[0, :2] @ arrows.vectors[0, :2] / (50.0 * 1e-4) ** 2
+    assert cos_angle < math.cos(math.radians(5.0))

@@ -11,6 +11,7 @@ import numpy as np
 import rerun as rr
 
 from ..dynamics import DynamicsResult
+from ..dynamics.kernel_parameters import kernel_parameters
 from ..geometry.pocket import WALLS
 from ..mjcf import BearingModel
 from ..mjcf.builder import RGBA
@@ -190,7 +191,8 @@ def log_dynamics(rec: rr.RecordingStream, bearing: BearingModel, result: Dynamic
     log_poses(rec, frames.body_poses(ts, g, bearing.params.operating.speed, rows), ns[rows], z)
     forces, flags = frames.wall_forces(ts, z), frames.contact_flags(ts, z)
     arrows = frames.contact_arrows(ts, g, rows, arrow_scale_m_per_N, arrow_min_force_N,
-                                   forces=forces, flags=flags)
+                                   forces=forces, flags=flags,
+                                   kernel_params=kernel_parameters(bearing.params, g))
     log_contact_arrows(rec, arrows, ns[rows], radius_m=0.05 * g.roller_radius)
     info["onsets"] = log_pocket_forces(rec, forces, flags, ns)
     rec.log(paths.WALL_FORCE_MAX, rr.SeriesLines(names=[f"wall {w}" for w in WALLS],

@@ -1,6 +1,7 @@
-"""What a recording shows, computed from a detailed dynamics time series (numpy only).
+"""What a recording shows, computed from a detailed dynamics time series.
 
-Nothing here imports rerun: these are plain functions of the run's columns (SI units),
+Nothing here imports rerun: these are plain functions of the run's columns (SI units,
+numpy; the edge contacts' normals from the kernel's own wall geometry),
 so that they can be tested on their own and reused by any viewer. The columns are
 those of ``Simulation(..., detail=True)`` (see ``bearing_mj.dynamics.layout``):
 ``qpos_000``.. are the generalised coordinates, ``pocket_kk_wall_w`` the normal force
@@ -177,13 +178,17 @@ def default_arrow_scale(forces: np.ndarray, roller_radius: float) -> float:
 def contact_arrows(timeseries: dict[str, np.ndarray], geometry: DerivedGeometry,
                    rows: np.ndarray, scale_m_per_N: float | None = None,
                    min_force_N: float = 0.0, forces: np.ndarray | None = None,
-                   flags: np.ndarray | None = None) -> ContactArrows:
+                   flags: np.ndarray | None = None,
+                   kernel_params: np.ndarray | None = None) -> ContactArrows:
     """Roller-pocket normal-force arrows at ``rows``, placed as the kernel places them.
 
     Wall w of pocket k has the outward normal m_w = (m_t, m_r) in the pocket frame
     (t, r), which turns with the cage: n = m_t t + m_r r in the world. The contact point
     is the roller centre + r n, and the normal force on the roller is -F_n n
-    (``bearing_mj.dynamics.kernel``).
+    (``bearing_mj.dynamics.kernel``). With the finite walls of the kernel's parameter
+    array ``kernel_params`` (docs/MODEL.md section 3.1) a roller beyond a flat's end
+    meets its rounded edge: n is then the kernel's own normal, from the roller's centre
+    to the round's (the same function computes it), and the arrow starts on the edge.
 
     Parameters
     ----------
@@ -199,6 +204,9 @@ def contact_arrows(timeseries: dict[str, np.ndarray], geometry: DerivedGeometry,
         Forces at or below this (N) get no arrow.
     forces, flags : ndarray, optional
         :func:`wall_forces` and :func:`contact_flags` of the whole run, if already known.
+    kernel_params : ndarray, optional
+        The run's ``kernel_parameters``: arrows on the edges where the kernel put the
+        contact; without it every arrow is placed on its wall's plane.
     """
     z = geometry.roller_count
     forces = (wall_forces(timeseries, z) if forces is None else forces)[rows]  # (R, Z, 4)
@@ -212,10 +220,15 @@ def contact_arrows(timeseries: dict[str, np.ndarray], geometry: DerivedGeometry,
     rx, ry = np.cos(phi), np.sin(phi)                               # radial axis r (R, Z)
     qx, qy = -ry, rx                                                # circumferential t
     mt, mr = np.asarray(geometry.wall_normals).T                    # (4,), (4,)
-    nx = mt * qx[..., None] + mr * rx[..., None]                    # (R, Z, 4)
+    mt = np.broadcast_to(mt, forces.shape).copy()                   # (R, Z, 4)
+    mr = np.broadcast_to(mr, forces.shape).copy()
+    shown = forces > min_force_N
+    if kernel_params is not None:
+        _edge_normals(timeseries, geometry, rows, x, y, rx, ry, qx, qy, shown, mt, mr,
+                      kernel_params)
+    nx = mt * qx[..., None] + mr * rx[..., None]
     ny = mt * qy[..., None] + mr * ry[..., None]
     r = geometry.roller_radius
-    shown = forces > min_force_N
     zeros = np.zeros(int(shown.sum()))
     origins = np.column_stack([(x[..., None] + r * nx)[shown], (y[..., None] + r * ny)[shown],
                                zeros])
@@ -223,6 +236,29 @@ def contact_arrows(timeseries: dict[str, np.ndarray], geometry: DerivedGeometry,
     return ContactArrows(origins=origins, vectors=vectors, in_contact=flags[shown],
                          counts=shown.reshape(len(rows), -1).sum(axis=1),
                          scale_m_per_N=scale)
+
+
+def _edge_normals(timeseries, geometry, rows, x, y, rx, ry, qx, qy, shown, mt, mr,
+                  kernel_params) -> None:
+    """Overwrite (mt, mr) of the shown arrows with the kernel's normal of the finite wall
+    (the flat's normal on the flat, the edge's beyond it)."""
+    from ..dynamics import layout as L
+    from ..dynamics.kernel import _wall_geometry
+
+    params = np.asarray(kernel_params, dtype=np.float64)
+    segments = int(params[L.P_AT_WALL_SEGMENT])
+    offsets = params[int(params[L.P_AT_WALL_OFFSET]):int(params[L.P_AT_WALL_OFFSET]) + 4]
+    normals = np.asarray(geometry.wall_normals)
+    px = timeseries["cage_x"][rows, None] + geometry.pitch_radius * rx   # pocket centres
+    py = timeseries["cage_y"][rows, None] + geometry.pitch_radius * ry
+    ex, ey = x - px, y - py
+    xi, zeta = ex * qx + ey * qy, ex * rx + ey * ry
+    for i, k, w in zip(*np.nonzero(shown)):
+        gap, nt, nr, _, _ = _wall_geometry(
+            xi[i, k], zeta[i, k], normals[w, 0], normals[w, 1], offsets[w],
+            geometry.roller_radius, params, segments + L.WALL_SEGMENT_WIDTH * w)
+        if math.isfinite(gap):
+            mt[i, k, w], mr[i, k, w] = nt, nr
 
 
 def instantaneous_slip(cage_speed: np.ndarray, ideal_cage_speed: float) -> np.ndarray:
