@@ -92,9 +92,10 @@ def test_collision_onsets_are_marked_at_the_onset_time_with_the_force(
     # the arrows of pose row 5 (step 50) draw that wall in the contact colour, only it
     arrows = read_table(path, paths.CONTACTS, "Arrows3D:colors")
     colors = arrows.column("Arrows3D:colors").to_pylist()
-    # walls a and c of every pocket; at step 0 the centred rollers' tangent points lie
-    # exactly on the pitch circle, where both halves a|b (c|d) of a straight wall reach
-    assert [len(c) for c in colors] == [104] + [52] * 19
+    # walls a and c of every pocket, at every pose row: at step 0 the centred rollers'
+    # tangent points lie exactly on the pitch circle, where the halves a|b (c|d) of a
+    # straight wall meet, and the outer half alone carries the contact (no double count)
+    assert [len(c) for c in colors] == [52] * 20
     red = int.from_bytes(bytes([*CONTACT_COLOR, 255]), "big")
     assert [[i for i, c in enumerate(row) if c == red] for row in colors] == \
         [[]] * 5 + [[5 * 2 + 1]] + [[]] * 14

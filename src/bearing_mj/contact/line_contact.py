@@ -324,9 +324,13 @@ def _contact_regime(gap, gap_rate, law, x_guess, x_start, raw, log_c, log_sum, a
 def _film_side_blend(gap, film, contact, law):
     """Weight phi of the contact side: 1 at and below h_f (the contact regime), a C2
     smootherstep down to 0 at h_f (1 + w) on the film side (w = blend_width); 0 in the
-    whole film regime when w = 0."""
+    whole film regime when w = 0, and when nothing is blended (limiting-shear friction,
+    which needs no blend, without a rolling force)."""
     if contact:
         return 1.0
+    if (law[LAW_FRICTION_KIND] == FRICTION_LIMITING_SHEAR
+            and law[LAW_ROLLING_KIND] == ROLLING_NONE):
+        return 0.0
     width = law[LAW_BLEND_WIDTH] * film
     if width > 0.0:
         xb = (gap - film) / width

@@ -114,13 +114,12 @@ def make_report(sweep_dir: str | Path, out: str | Path | None = None) -> Report:
     readable, unreadable = _readable(sweep_dir, conds)
     history = [c for c in F.history_conditions(speed, load) or conds[:3]
                if any(c is r for r in readable)]
-    limit = F.force_history_limit(sweep_dir, history)
     drawn = {
         "temperatures": F.temperature_figure(speed, load),
         "deformations": F.deformation_figure(speed, load),
         "cage_slip": F.slip_figure(speed_curves, load_curves),
-        "forces_uncoupled": F.force_history_figure(sweep_dir, history, coupled=False, ylim=limit),
-        "forces_coupled": F.force_history_figure(sweep_dir, history, coupled=True, ylim=limit),
+        "forces_uncoupled": F.force_history_figure(sweep_dir, history, coupled=False),
+        "forces_coupled": F.force_history_figure(sweep_dir, history, coupled=True),
         "collisions": F.collision_figure(speed, load),
         "cage_orbits": F.orbit_figure(sweep_dir, readable),
         "cage_stability": F.cage_stability_figure(speed_curves, load_curves),

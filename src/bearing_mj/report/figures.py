@@ -158,8 +158,10 @@ def collision_figure(speed: Curve | None, load: Curve | None) -> Figure | None:
 
 
 def force_history_figure(sweep_dir: Path, conditions: list[Condition], coupled: bool,
-                         ylim: float | None = None, roller: int = 0) -> Figure | None:
-    """Figs. 11 and 12: one roller's pocket-wall normal forces against time."""
+                         roller: int = 0) -> Figure | None:
+    """Figs. 11 and 12: one roller's pocket-wall normal forces against time, each panel on
+    its own force scale (a 3 N film force beside a 1 kN collision stays visible), its
+    peak in the title."""
     series = []
     for cond in conditions:
         row = cond.coupled if coupled else (cond.uncoupled or cond.coupled)
@@ -180,37 +182,19 @@ def force_history_figure(sweep_dir: Path, conditions: list[Condition], coupled: 
             if name in table.column_names:
                 ax.plot(t_ms, table.column(name).to_numpy(), color=WALL_COLOURS[w], lw=0.7,
                         label=f"wall {w}")
+        peak = max((float(np.max(table.column(f"roller_{roller:02d}_wall_{w}").to_numpy()))
+                    for w in WALLS if f"roller_{roller:02d}_wall_{w}" in table.column_names),
+                   default=0.0)
         ax.set_xlabel("time in the measurement window (ms)")
         ax.set_ylabel(f"roller {roller} - pocket normal force (N)")
-        ax.set_title(f"({letter}) {cond.label()}", fontsize=10)
+        shown = f"{peak:.1f}" if peak < 10 else f"{peak:.0f}"
+        ax.set_title(f"({letter}) {cond.label()}, peak {shown} N", fontsize=10)
         ax.grid(True, alpha=0.3)
-        if ylim:
-            ax.set_ylim(0, ylim)
+        ax.set_ylim(0, 1.1 * peak if peak > 0 else 1.0)
         ax.legend(fontsize=8, loc="upper right")
     fig.suptitle("Roller-pocket contact force " + ("with" if coupled else "without")
                  + " thermal-mechanical coupling")
     return fig
-
-
-def force_history_limit(sweep_dir: Path, conditions: list[Condition], roller: int = 0
-                        ) -> float | None:
-    """A common upper force limit for Figs. 11 and 12 (so that they compare)."""
-    peak = 0.0
-    for cond in conditions:
-        for coupled in (False, True):
-            row = cond.coupled if coupled else (cond.uncoupled or cond.coupled)
-            if row is None:
-                continue
-            path = timeseries_path(sweep_dir, row, coupled)
-            if path.exists():
-                table = pq.read_table(path)
-                for w in WALLS:
-                    name = f"roller_{roller:02d}_wall_{w}"
-                    if name in table.column_names:
-                        values = table.column(name).to_numpy()
-                        if values.size:
-                            peak = max(peak, float(np.nanmax(values)))
-    return 1.05 * peak if peak > 0 and math.isfinite(peak) else None
 
 
 def _extra_label(curve: Curve) -> str:
