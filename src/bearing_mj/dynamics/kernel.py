@@ -36,6 +36,7 @@ import math
 from numba import njit
 
 from ..contact.line_contact import LAW_FILM_CUTOFF, LAW_RADIUS, MEMO_SIZE, line_contact_memo
+from .kernel_cache import source_keyed_njit
 from .layout import (DIVERGED_NON_FINITE, DIVERGED_PENETRATION, E_CAGE_LAND, E_CAGE_WINDAGE,
                      E_CHURNING, E_DRIVE, E_INNER, E_OUTER, E_ROLLER_DRAG, E_ROLLING_INNER,
                      E_ROLLING_OUTER, E_ROLLING_POCKET, E_WALL,
@@ -368,8 +369,9 @@ def _write_record(state, row_at, time, thc, wc, xc, yc, xi_, yi_, p_drive, inner
     state[S_RECORD_ROW] = state[S_RECORD_ROW] + 1.0
 
 
-# not cached: numba would not see a change in the contact laws it calls
-@njit(error_model="numpy", fastmath={"contract"})
+# cached on disk under a hash of the package's source (numba's own cache would not see
+# a change in the contact laws it inlines): .kernel_cache
+@source_keyed_njit(error_model="numpy", fastmath={"contract"})
 def bearing_forces(time, qpos, qvel, qfrc, params, state):
     """Write the bearing's generalised forces into ``qfrc`` (see module docstring)."""
     z = int(params[P_ROLLER_COUNT])
