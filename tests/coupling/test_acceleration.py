@@ -67,3 +67,27 @@ def test_the_secant_loop_converges_in_four_dynamics_runs(default_params, monkeyp
     worst = max(abs(result.temperatures_C[k] - exact[k]) for k in exact)
     print(f"changes {np.round(changes, 4).tolist()} K, off the exact fixed point {worst:.4f} K")
     assert worst < default_params.thermal.coupling_temperature_tolerance
+
+
+def test_a_secant_trial_the_network_cannot_evaluate_ends_the_search_not_the_point():
+    """The search for the secant model's fixed point extrapolates the losses; far enough
+    out the network's properties stop being real (an uncertainty sample at 24000 r/min,
+    100 N raised TypeError from a complex convection coefficient and lost its point).
+    Such a trial ends the search: None, and the loop takes its relaxed step."""
+    from bearing_mj.coupling.acceleration import RunLosses, accelerated_temperatures
+    from bearing_mj.thermal import HeatInputs
+
+    runs = [RunLosses(-3.0, HeatInputs(inner_race=500.0), 100.0),
+            RunLosses(-3.2, HeatInputs(inner_race=800.0), 110.0)]
+    calls = []
+
+    def network(heat, speed):
+        calls.append(heat.inner_race)
+        if heat.inner_race > 800.5:    # just beyond the last run's losses
+            raise TypeError("'<=' not supported between instances of 'complex' and 'float'")
+        return {"oil": 25.0 + heat.inner_race / 20.0}
+
+    def log_viscosity(t, speed):   # hotter oil, thinner; the last run's residual is -0.005
+        return -3.2 - 0.001 * (t["oil"] - 60.0)
+    assert accelerated_temperatures(runs, network, log_viscosity) is None
+    assert calls[0] == 800.0 and max(calls) > 800.5   # it reached a point it could not evaluate

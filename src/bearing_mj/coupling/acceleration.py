@@ -115,7 +115,16 @@ def accelerated_temperatures(runs: list[RunLosses],
     near = xb
     for reach in SEARCH_REACH:
         far = xb + reach * hb
-        if h(far) * hb <= 0.0:
+        try:
+            h_far = h(far)
+        except (ArithmeticError, TypeError, ValueError):
+            # the losses extrapolated this far leave the range where the network's
+            # properties are real (e.g. a viscosity law at an absurd temperature): no
+            # root is searched beyond the last point that could be evaluated
+            return None
+        if not math.isfinite(h_far):
+            return None
+        if h_far * hb <= 0.0:
             root = brentq(h, near, far, xtol=1e-9 + 1e-4 * abs(hb), rtol=1e-10, maxiter=40)
             h(root)
             return solved[root]
