@@ -56,8 +56,13 @@ def test_continuous_across_the_regime_boundary(law, ur, uw, rate):
     above = line_contact_state(hi, rate, ur, uw, law)
     assert below[3] == REGIME_CONTACT and above[3] == REGIME_FILM
     assert below[6] > 0.0
-    # normal force, and the film thickness, continuous (gap step ~1e-13 relative)
-    assert math.isclose(below[0], above[0], rel_tol=1e-6, abs_tol=1e-12)
+    # normal force, and the film thickness, continuous (gap step ~1e-13 relative). Under
+    # a fast separation the squeeze film's suction (capped at -Q) cancels the load Q to
+    # a residual of ~1e-9 Q, whose rounding is that of Q: hypothesis found 6.55e-7 N left
+    # of Q = 1428 N, the two sides 1e-15 Q apart. So the absolute tolerance is taken on
+    # the terms that cancel, as the reference test does (1e-12 of Q)
+    assert math.isclose(below[0], above[0], rel_tol=1e-6,
+                        abs_tol=1e-12 * max(1.0, below[6]))
     assert math.isclose(below[4], above[4], rel_tol=1e-6)
     # friction is continuous too unless the blend is a sharp switch (blend_width = 0)
     if law[13] > 0.0:

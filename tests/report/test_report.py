@@ -62,8 +62,13 @@ def test_figures_have_units_on_their_axes_and_legends(sweep_dir):
     assert temperature.axes[1].get_xlabel() == "radial load (N)"
     assert {t.get_text() for t in slip.axes[0].get_legend().get_texts()} == {
         "without coupling", "with coupling"}
-    assert [ax.get_title() for ax in history.axes] == [
+    titles = [ax.get_title() for ax in history.axes]
+    assert [t.split(", peak ")[0] for t in titles] == [
         "(a) 21000 r/min, 100 N", "(b) 24000 r/min, 100 N", "(c) 24000 r/min, 900 N"]
+    # each panel on its own force scale, its peak in the title (N)
+    for ax, title in zip(history.axes, titles):
+        peak = float(title.split(", peak ")[1].removesuffix(" N"))
+        assert ax.get_ylim()[1] == pytest.approx(1.1 * peak if peak > 0 else 1.0, rel=0.01)
 
 
 def row(speed, load, coupled, slip, status="ok", **more):
