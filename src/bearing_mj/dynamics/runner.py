@@ -406,8 +406,10 @@ class Simulation:
                 collision_count=count, collision_frequency_Hz=count / span)
         races = {name: float(np.max(timeseries[f"{name}_max"])) for name in
                  ("inner_race", "outer_race")}
+        on_edge = edge_walls(p, self.geometry)
         pressures = peak_contact_pressures(p, self.geometry,
-                                           {w: v.peak_force_N for w, v in walls.items()}, races)
+                                           {w: v.peak_force_N for w, v in walls.items()}, races,
+                                           on_edge)
         return DynamicsResult(
             status=status, message=message, speed_rpm=p.operating.speed * 30 / math.pi,
             load_N=p.operating.radial_load, settle_time_s=settle_time,
@@ -422,7 +424,7 @@ class Simulation:
             slip_history=history, timeseries=timeseries,
             guide_radial_clearance_um=self.geometry.guide_radial_clearance * 1e6,
             peak_contact_pressure_MPa={k: v / 1e6 for k, v in pressures.items()},
-            validity=contact_validity(p, pressures, edge_walls(p, self.geometry)))
+            validity=contact_validity(p, pressures, on_edge))
 
 
 class WindowBlocks:

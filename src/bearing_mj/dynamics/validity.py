@@ -50,13 +50,14 @@ def edge_walls(params: BearingParameters, geometry: DerivedGeometry) -> tuple[st
 
 def peak_contact_pressures(params: BearingParameters, geometry: DerivedGeometry,
                            wall_peak_forces: Mapping[str, float],
-                           race_peak_forces: Mapping[str, float]) -> dict[str, float]:
+                           race_peak_forces: Mapping[str, float],
+                           on_edge: tuple[str, ...] | None = None) -> dict[str, float]:
     """Peak Hertz pressure (Pa) of ``inner_race``, ``outer_race`` and ``wall_a`` ..
     ``wall_d`` at the given peak normal forces (N; keys ``inner_race``, ``outer_race``
-    and the wall letters)."""
+    and the wall letters); ``on_edge`` is :func:`edge_walls`, if already known."""
     g = geometry
     edge = edge_equivalent_radius(g.roller_radius, params.pocket.edge_radius)
-    on_edge = edge_walls(params, g)
+    on_edge = edge_walls(params, g) if on_edge is None else on_edge
     radii = {"inner_race": g.inner_equivalent_radius, "outer_race": g.outer_equivalent_radius}
     out = {name: _pressure(race_peak_forces[name], g.roller_length, radius, g.e_reduced_ring)
            for name, radius in radii.items()}
