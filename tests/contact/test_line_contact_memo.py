@@ -9,6 +9,9 @@ from hypothesis import strategies as st
 
 from bearing_mj.contact import (LAW_FILM_CUTOFF, MEMO_SIZE, REGIME_CONTACT, REGIME_FILM,
                                 line_contact, line_contact_memo, line_contact_state)
+from bearing_mj.contact.line_contact import (LAW_ENTRAINMENT_FLOOR, MEMO_CONTACT_GAP,
+                                             MEMO_CONTACT_SPEED_HIGH, MEMO_CONTACT_SPEED_LOW,
+                                             contact_certain_gap)
 
 from contact_laws import any_laws, pocket_law, raceway_law  # noqa: E402
 
@@ -67,3 +70,30 @@ def test_contact_regime_warm_start_is_kept():
     f, t, p, regime, _ = line_contact_memo(-2e-6, 0.0, 30.0, 31.0, law, memo, 0)
     assert regime == REGIME_CONTACT and memo[4] == 1.0
     assert math.isclose(math.exp(memo[3]), f, rel_tol=1e-9)  # ln Q of the static load
+
+
+@settings(max_examples=60, deadline=None)
+@given(law=any_laws(), speed=st.floats(0.01, 80.0), speed_factor=st.floats(1 / 1.1, 1.1),
+       depth=st.floats(0.0, 1.0))
+def test_the_contact_certain_gap_is_in_the_contact_regime(law, speed, speed_factor, depth):
+    """Below the memo's contact-certain gap, at any speed within its +-10 % range, the
+    exact law finds the contact regime (so the memo may skip the film-regime test)."""
+    gap_bound = contact_certain_gap(math.hypot(speed, law[LAW_ENTRAINMENT_FLOOR]), law)
+    assert 0.0 < gap_bound < law[LAW_FILM_CUTOFF]
+    u = speed * speed_factor
+    gap = gap_bound * (1.0 - 1e-12) * depth
+    assert line_contact_state(gap, 0.0, u / 2, u / 2, law)[3] == REGIME_CONTACT
+
+
+def test_memo_skips_the_film_test_below_the_contact_certain_gap():
+    law = raceway_law()
+    memo = np.zeros(MEMO_SIZE)
+    line_contact_memo(-2e-6, 0.0, 30.0, 31.0, law, memo, 0)
+    assert memo[MEMO_CONTACT_GAP] > 0.0
+    assert memo[MEMO_CONTACT_SPEED_LOW] < 61.0 < memo[MEMO_CONTACT_SPEED_HIGH]
+    gap = 0.5 * memo[MEMO_CONTACT_GAP]
+    fast = line_contact_memo(gap, 1e-3, 30.2, 31.0, law, memo, 0)
+    plain = line_contact(gap, 1e-3, 30.2, 31.0, law)
+    assert fast[3] == plain[3] == REGIME_CONTACT
+    for a, b in zip(fast[:3], plain[:3]):
+        assert math.isclose(a, b, rel_tol=1e-10, abs_tol=1e-12 * plain[0])

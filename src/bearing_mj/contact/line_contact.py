@@ -84,15 +84,17 @@ from .line_contact_parameters import (LAW_BLEND_WIDTH, LAW_BOUNDARY_EXPONENT,
                                       LAW_INV_CUTOFF_POW15, LAW_INV_FILM_CAP,
                                       LAW_INV_ROUGHNESS, LAW_INV_SQRT_CUTOFF,
                                       LAW_LIMITING_SHEAR, LAW_LOG_FILM, LAW_LOG_HYDRO,
-                                      LAW_LOG_ROLLING_EHL, LAW_PRESSURE_VISCOSITY,
+                                      LAW_LOG_ROLLING_EHL, LAW_MEMO_FILM_GROWTH,
+                                      LAW_PRESSURE_VISCOSITY,
                                       LAW_PURE_FILM_FACTOR, LAW_ROLLING_HD, LAW_ROLLING_KIND,
                                       LAW_SHEAR_COEFFICIENT, LAW_SLIP_SMOOTHING,
                                       LAW_SQUEEZE_COEFFICIENT, LAW_STIFFNESS, LAW_TRACTION_A,
                                       LAW_TRACTION_B, LAW_TRACTION_C, LAW_TRACTION_D,
                                       LAW_FILM_CAP_EXPONENT, LAW_INV_OIL_LAYER,
-                                      LAW_VISCOSITY, ROLLING_EHL, ROLLING_FILM, ROLLING_NONE,
+                                      LAW_VISCOSITY, MEMO_MARGIN, ROLLING_EHL, ROLLING_FILM,
+                                      ROLLING_NONE,
                                       line_contact_parameters)
-from .line_contact_solve import _FASTMATH, _capped_film, _contact_load, _martin_terms, _tanh
+from .line_contact_solve import _FASTMATH, _capped_film, _contact_load, _tanh
 from .starvation import (starved_load_factor, starved_rolling_factor, starved_shear_factor,
                          starved_squeeze_factor)
 from .traction import (EHL_ROLLING_U_EXPONENT, EHL_ROLLING_W_EXPONENT, FRICTION_COULOMB,
@@ -107,6 +109,9 @@ MEMO_FIELDS = (
     ("film_bound", 1),   # ... while the film-side blend's end stays below this (m)
     ("log_load", 1),     # ln Q of the last contact-regime solution ...
     ("has_load", 1),     # ... if this is 1
+    ("contact_gap", 1),  # below this gap the contact regime is certain ...
+    ("contact_speed_low", 1),   # ... while Sum u_eff stays above this ...
+    ("contact_speed_high", 1),  # ... and below this
 )
 _MEMO, MEMO_SIZE = field_offsets(MEMO_FIELDS)  # a zero memo is empty (admits nothing)
 MEMO_SPEED_BOUND = _MEMO["speed_bound"]
@@ -114,9 +119,12 @@ MEMO_LOAD_BOUND = _MEMO["load_bound"]
 MEMO_FILM_BOUND = _MEMO["film_bound"]
 MEMO_LOG_LOAD = _MEMO["log_load"]
 MEMO_HAS_LOAD = _MEMO["has_load"]
-#: Relative margin of the memo's speed and load bounds: a new reference (one exact film
-#: evaluation) is taken once Sum u_eff or the Martin load leave +-10 % of the last one.
-_MEMO_MARGIN = 1.1
+MEMO_CONTACT_GAP = _MEMO["contact_gap"]
+MEMO_CONTACT_SPEED_LOW = _MEMO["contact_speed_low"]
+MEMO_CONTACT_SPEED_HIGH = _MEMO["contact_speed_high"]
+#: Relative safety margin of the contact-certain gap below its bound (it covers the
+#: starved load factor's fit error, < 1e-5, and rounding many times over).
+_CONTACT_GAP_MARGIN = 0.999
 
 #: Regime codes returned by :func:`line_contact`.
 REGIME_OUT_OF_RANGE = 0
@@ -208,8 +216,11 @@ def line_contact_memo(gap, gap_rate, u_roller, u_counter, law, memo, at):
     evaluates exactly and renews the memo; in the contact regime its solve starts at
     the memo's ln Q (between integrator stages usually one Halley step from the root)
     and ends at the same tolerance, so the results agree with :func:`line_contact` to
-    that tolerance (~1e-12 relative). ``memo`` must be zero or written by earlier calls
-    with the same ``law``.
+    that tolerance (~1e-12 relative). Below the memo's contact-certain gap
+    (:func:`contact_certain_gap`, valid while Sum u_eff stays within 1.1 times of its
+    value then) the contact regime is known and the film-regime test at the gap (the
+    Martin load and its film) is skipped; the results are those of the full
+    evaluation. ``memo`` must be zero or written by earlier calls with the same ``law``.
 
     Returns (normal, tangential, power, regime) as :func:`line_contact`, and the film's
     rolling force F_R (N, signed with Sum u = u_roller + u_counter; section 8.3.4).
@@ -229,29 +240,62 @@ def line_contact_memo(gap, gap_rate, u_roller, u_counter, law, memo, at):
                 gap, inv_gap, gap_rate, u_roller - u_counter, u_roller + u_counter, a_hd,
                 load, law)
             return normal, tangential, power, REGIME_FILM, rolling
-    return _line_contact_renew(gap, gap_rate, u_roller, u_counter, law, memo, at, sum_eff)
+    known_contact = (gap < memo[at + MEMO_CONTACT_GAP] and memo[at + MEMO_HAS_LOAD] == 1.0
+                     and memo[at + MEMO_CONTACT_SPEED_LOW] <= sum_eff
+                     and sum_eff <= memo[at + MEMO_CONTACT_SPEED_HIGH])
+    return _line_contact_renew(gap, gap_rate, u_roller, u_counter, law, memo, at, sum_eff,
+                               known_contact)
 
 
 @njit(cache=True, fastmath=_FASTMATH, error_model="numpy")
-def _line_contact_renew(gap, gap_rate, u_roller, u_counter, law, memo, at, sum_eff):
+def _line_contact_renew(gap, gap_rate, u_roller, u_counter, law, memo, at, sum_eff,
+                        known_contact):
     """The exact evaluation of :func:`line_contact_memo` (not inlined into it, so that
     the fast path inlines into the kernel at little compile cost), and the memo's
-    renewal."""
+    renewal. ``known_contact``: the memo's contact-certain gap holds, so the film-regime
+    test (the Martin load at the gap and its film) is skipped (it would find contact)."""
     guess = memo[at + MEMO_LOG_LOAD] if memo[at + MEMO_HAS_LOAD] == 1.0 else math.nan
     (normal, tangential, power, regime, _, _, _, _, rolling, raw, load,
-     x_root) = _line_contact_full(gap, gap_rate, u_roller, u_counter, law, guess)
+     x_root) = _line_contact_full(gap, gap_rate, u_roller, u_counter, law, guess,
+                                  known_contact)
     if regime == REGIME_CONTACT:
         memo[at + MEMO_LOG_LOAD] = x_root
         memo[at + MEMO_HAS_LOAD] = 1.0
     if raw > 0.0:  # the Martin load and its raw film were evaluated: a new reference
-        n = law[LAW_FILM_LOAD_EXPONENT]
-        m = law[LAW_FILM_SPEED_EXPONENT]
-        bound = max(raw * _MEMO_MARGIN ** (m + n), law[LAW_FILM_FLOOR])
+        bound = max(raw * law[LAW_MEMO_FILM_GROWTH], law[LAW_FILM_FLOOR])
         memo[at + MEMO_FILM_BOUND] = max(bound * law[LAW_PURE_FILM_FACTOR] * (1.0 + 1e-12),
                                          law[LAW_BOUNDARY_GAP])
-        memo[at + MEMO_SPEED_BOUND] = sum_eff * _MEMO_MARGIN
-        memo[at + MEMO_LOAD_BOUND] = load / _MEMO_MARGIN
+        memo[at + MEMO_SPEED_BOUND] = sum_eff * MEMO_MARGIN
+        memo[at + MEMO_LOAD_BOUND] = load / MEMO_MARGIN
+    if not (memo[at + MEMO_CONTACT_SPEED_LOW] <= sum_eff <= memo[at + MEMO_CONTACT_SPEED_HIGH]):
+        memo[at + MEMO_CONTACT_GAP] = contact_certain_gap(sum_eff, law)
+        memo[at + MEMO_CONTACT_SPEED_LOW] = sum_eff / MEMO_MARGIN
+        memo[at + MEMO_CONTACT_SPEED_HIGH] = sum_eff * MEMO_MARGIN
     return normal, tangential, power, regime, rolling
+
+
+@njit(cache=True, fastmath=_FASTMATH, inline="always", error_model="numpy")
+def contact_certain_gap(sum_eff, law):
+    """A gap G below which the contact regime is certain for every Sum u_eff within
+    [1/1.1, 1.1] times ``sum_eff`` (docs/MODEL.md section 8.3, the memo).
+
+    The regime test is h < h_f(Q_M(h)). The Martin load is at most A/h (the cut-off and
+    the starved factor only lower it) and h_f falls with the load, so h_f(Q_M(h)) >=
+    h_f(A/h) >= kappa B h^n, with B = e^(ln c) A^-n the raw film at A/h over h^n and
+    kappa <= 1 the cap factor at the largest boundary film h_b = B^(1/(1-n)) of the speed
+    range (the cap factor falls with the film). So h < G = (B_min kappa)^(1/(1-n)) is
+    in contact; B ~ Sum u^(m - n) is smallest at one end of the range.
+    """
+    n = law[LAW_FILM_LOAD_EXPONENT]
+    m = law[LAW_FILM_SPEED_EXPONENT]
+    log_b = law[LAW_LOG_FILM] - n * law[LAW_LOG_HYDRO] + (m - n) * math.log(sum_eff)
+    spread = abs(m - n) * math.log(MEMO_MARGIN)
+    inv = law[LAW_BOUNDARY_EXPONENT]
+    log_hb_max = (log_b + spread) * inv
+    k = law[LAW_FILM_CAP_EXPONENT]
+    log_x = log_hb_max + math.log(law[LAW_INV_FILM_CAP])
+    log_kappa = -math.log(1.0 + math.exp(k * log_x)) / k
+    return _CONTACT_GAP_MARGIN * math.exp((log_b - spread + log_kappa) * inv)
 
 
 @njit(cache=True, fastmath=_FASTMATH, inline="always", error_model="numpy")
@@ -268,7 +312,7 @@ def line_contact_state(gap, gap_rate, u_roller, u_counter, law):
         film_side_blend phi -, rolling_force F_R N).
     """
     (normal, tangential, power, regime, film, delta, q_static, phi, rolling, _, _,
-     _) = _line_contact_full(gap, gap_rate, u_roller, u_counter, law, math.nan)
+     _) = _line_contact_full(gap, gap_rate, u_roller, u_counter, law, math.nan, False)
     return normal, tangential, power, regime, film, delta, q_static, phi, rolling
 
 
@@ -298,16 +342,15 @@ def _contact_regime(gap, gap_rate, law, x_guess, x_start, raw, log_c, log_sum, a
         x_start = math.log(q0)
         start_raw = math.exp(log_c - n * x_start)
     inv_oil = law[LAW_INV_OIL_LAYER]
-    film, dlf, delta, t, x_root = _contact_load(gap, stiffness, a_hd, inv_hc, log_c, n,
-                                                inv_cap, floor, x_start, start_raw,
-                                                law[LAW_FILM_CAP_EXPONENT], inv_oil)
+    film, dlf, delta, t, x_root, m0, m1 = _contact_load(
+        gap, stiffness, a_hd, inv_hc, log_c, n, inv_cap, floor, x_start, start_raw,
+        law[LAW_FILM_CAP_EXPONENT], inv_oil)
     q_el = stiffness * delta * t
     k1 = (10.0 / 9.0) * stiffness * t
     inv_f = 1.0 / film
     # dh_f/dQ = (d ln h_f/d ln Q) h_f / Q
     # dQ/dh by implicit differentiation; delta_dot = (h_f' dQ/dh - 1) h_dot
-    if inv_oil > 0.0:
-        m0, m1, _ = _martin_terms(a_hd, film, inv_f, inv_hc, inv_oil)
+    if inv_oil > 0.0:  # (m0, m1: the Martin load and its slope at h_f, from the solve)
         q_static = q_el + m0
         dfilm = dlf * film / q_static
         slope = (k1 + m1) * dfilm - 1.0
@@ -402,12 +445,13 @@ def _rolling_force(phi, sum_signed, sum_eff, film_gap, g_inv_sqrt, log_sum, log_
 
 
 @njit(cache=True, fastmath=_FASTMATH, inline="always", error_model="numpy")
-def _line_contact_full(gap, gap_rate, u_roller, u_counter, law, x_guess):
+def _line_contact_full(gap, gap_rate, u_roller, u_counter, law, x_guess, known_contact):
     """The law (see the module docstring): the outputs of :func:`line_contact_state`,
     then the raw film h_raw of the Martin load at the gap and that load (both 0 when the
     gap is below the film floor and they are not evaluated), and ln Q of the contact
     regime's solution (NaN in the other regimes). A finite ``x_guess`` starts the
-    contact-regime solve at ln Q = x_guess (e.g. the last solution of the contact)."""
+    contact-regime solve at ln Q = x_guess (e.g. the last solution of the contact);
+    ``known_contact`` (with a finite ``x_guess`` only) skips the film-regime test."""
     h_c = law[LAW_FILM_CUTOFF]
     if not gap < h_c:  # beyond the cut-off (or NaN): nothing
         return (0.0, 0.0, 0.0, REGIME_OUT_OF_RANGE, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
@@ -433,7 +477,7 @@ def _line_contact_full(gap, gap_rate, u_roller, u_counter, law, x_guess):
     x_start = 0.0
     raw = 0.0
     inv_gap = 0.0
-    if gap >= floor:  # (h_f >= floor, so a smaller gap is always in contact)
+    if gap >= floor and not known_contact:  # (h_f >= floor: a smaller gap is in contact)
         inv_gap = 1.0 / gap
         load = _martin_load(gap, inv_gap, a_hd, law)
         if not load > 0.0:  # starved, at the meniscus to rounding: nothing

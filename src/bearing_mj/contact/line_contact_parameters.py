@@ -65,8 +65,13 @@ LAW_LOG_ROLLING_EHL = 43       #: ln of F_R,EHL / (Sum u^0.66 Q^0.47) (derived)
 LAW_FILM_EXTENT = 44           #: FILM_EXTENT_CUTOFF or FILM_EXTENT_STARVED (as float)
 LAW_INV_OIL_LAYER = 45         #: 1/h_oil of the inlet supply layer (1/m); 0 with the cut-off
 LAW_FILM_CAP_EXPONENT = 46     #: exponent k of the film cap h_raw (1 + (h_raw/cap)^k)^(-1/k)
+LAW_MEMO_FILM_GROWTH = 47      #: MEMO_MARGIN^(m + n): how far h_f may grow inside the memo's bounds (derived)
 #: Length of the parameter array.
-LAW_SIZE = 47
+LAW_SIZE = 48
+
+#: Relative margin of the bounds of line_contact_memo's memo: a new reference (one exact
+#: film evaluation) is taken once Sum u_eff or the Martin load leave +-10 % of the last one.
+MEMO_MARGIN = 1.1
 
 
 #: ``rolling_resistance`` codes of the line-contact law.
@@ -292,6 +297,7 @@ def line_contact_parameters(radius_eq: float, length: float, viscosity: float,
     law[LAW_LOG_FILM] = math.log(law[LAW_FILM_COEFFICIENT]) - m * math.log(2.0)
     law[LAW_INV_FILM_CAP] = 1.0 / law[LAW_FILM_CAP]
     law[LAW_BOUNDARY_EXPONENT] = 1.0 / (1.0 - n)
+    law[LAW_MEMO_FILM_GROWTH] = MEMO_MARGIN ** (m + n)
     law[LAW_EYRING_STRESS] = eyring_stress
     law[LAW_LIMITING_SHEAR] = limiting_shear_coefficient
     law[LAW_ROUGHNESS] = composite_roughness
@@ -332,4 +338,5 @@ __all__ = sorted(
        "SQUEEZE_FILMS", "DEFAULT_ENTRAINMENT_SPEED_FLOOR",
        "DEFAULT_FILM_THICKNESS_FLOOR", "DEFAULT_EYRING_STRESS", "DEFAULT_LIMITING_SHEAR",
        "DEFAULT_COMPOSITE_ROUGHNESS", "ROLLING_NONE", "ROLLING_FILM", "ROLLING_EHL",
-       "CUTOFF_CAP_EXPONENT", "line_contact_parameters", "max_starvation_exponent"])
+       "CUTOFF_CAP_EXPONENT", "MEMO_MARGIN", "line_contact_parameters",
+       "max_starvation_exponent"])

@@ -29,6 +29,38 @@ _FASTMATH = False
 
 
 @njit(cache=True, fastmath=_FASTMATH, inline="always", error_model="numpy")
+def _cap_terms(raw, inv_cap, k):
+    """x^k (x = h_raw/cap) and the cap factor (1 + x^k)^(-1/k) of :func:`_capped_film`."""
+    x = raw * inv_cap
+    if k == 4.0:
+        x4 = (x * x) * (x * x)
+        if x4 <= 1e-4:  # (1 + x^4)^(-1/4) by its binomial series (relative error < 1e-18)
+            return x4, 1.0 + x4 * (-0.25 + x4 * (5.0 / 32.0 + x4 * (-15.0 / 128.0
+                                                                   + x4 * (195.0 / 2048.0))))
+        return x4, 1.0 / math.sqrt(math.sqrt(1.0 + x4))
+    x4 = math.exp(k * math.log(x))  # x^k
+    a = 1.0 / k
+    if x4 <= 1e-4:  # (1 + y)^(-a) by its binomial series (relative error < 1e-16)
+        return x4, 1.0 - x4 * a * (1.0 - x4 * (a + 1.0) * 0.5 * (
+            1.0 - x4 * (a + 2.0) * (1.0 / 3.0) * (1.0 - x4 * (a + 3.0) * 0.25)))
+    return x4, math.exp(-a * math.log(1.0 + x4))
+
+
+@njit(cache=True, fastmath=_FASTMATH, inline="always", error_model="numpy")
+def _film_from_cap(raw, x4, factor, n, floor, k):
+    """h_f = max(h_raw times the cap factor, floor) and its log-derivatives, from
+    :func:`_cap_terms` (or their series update :func:`_cap_step`)."""
+    if raw <= floor:
+        return floor, 0.0, 0.0, True
+    eff = raw * factor
+    if eff < floor:
+        return floor, 0.0, 0.0, True
+    inv_s = 1.0 / (1.0 + x4)
+    # ln h_f = ln h_raw - ln(1 + x^k)/k, d x^k / d ln Q = -k n x^k
+    return eff, -n * inv_s, -k * n * n * x4 * inv_s * inv_s, False
+
+
+@njit(cache=True, fastmath=_FASTMATH, inline="always", error_model="numpy")
 def _capped_film(raw, inv_cap, n, floor, k):
     """Film h_f from the raw film formula h_raw = c Q^-n, and d ln h_f / d ln Q.
 
@@ -40,29 +72,25 @@ def _capped_film(raw, inv_cap, n, floor, k):
     """
     if raw <= floor:
         return floor, 0.0, 0.0, True
-    x = raw * inv_cap
-    if k == 4.0:
-        x4 = (x * x) * (x * x)
-        s = 1.0 + x4
-        if x4 <= 1e-4:  # (1 + x^4)^(-1/4) by its binomial series (relative error < 1e-18)
-            eff = raw * (1.0 + x4 * (-0.25 + x4 * (5.0 / 32.0 + x4 * (-15.0 / 128.0
-                                                                     + x4 * (195.0 / 2048.0)))))
-        else:
-            eff = raw / math.sqrt(math.sqrt(s))
-    else:
-        x4 = math.exp(k * math.log(x))  # x^k
-        s = 1.0 + x4
-        a = 1.0 / k
-        if x4 <= 1e-4:  # (1 + y)^(-a) by its binomial series (relative error < 1e-16)
-            eff = raw * (1.0 - x4 * a * (1.0 - x4 * (a + 1.0) * 0.5 * (
-                1.0 - x4 * (a + 2.0) * (1.0 / 3.0) * (1.0 - x4 * (a + 3.0) * 0.25))))
-        else:
-            eff = raw * math.exp(-a * math.log(s))
-    if eff < floor:
-        return floor, 0.0, 0.0, True
-    inv_s = 1.0 / s
-    # ln h_f = ln h_raw - ln(1 + x^k)/k, d x^k / d ln Q = -k n x^k
-    return eff, -n * inv_s, -k * n * n * x4 * inv_s * inv_s, False
+    x4, factor = _cap_terms(raw, inv_cap, k)
+    return _film_from_cap(raw, x4, factor, n, floor, k)
+
+
+@njit(cache=True, fastmath=_FASTMATH, inline="always", error_model="numpy")
+def _cap_step(x4, factor, z, a):
+    """x^k and the cap factor (1 + x^k)^(-a), a = 1/k, of :func:`_cap_terms` after
+    ln x^k moves by z (|z| <= 1e-3), by series: x^k e^z, and the factor times
+    (1 + r)^(-a), r = x^k (e^z - 1)/(1 + x^k), |r| < 1e-3 (relative error below 1e-17;
+    no exp, no log)."""
+    em1 = z * (1.0 + z * (0.5 + z * (1.0 / 6.0 + z * (1.0 / 24.0 + z * (1.0 / 120.0)))))
+    r = x4 * em1 / (1.0 + x4)
+    b1 = a
+    b2 = b1 * (a + 1.0) * 0.5
+    b3 = b2 * (a + 2.0) * (1.0 / 3.0)
+    b4 = b3 * (a + 3.0) * 0.25
+    b5 = b4 * (a + 4.0) * 0.2
+    scale = 1.0 - r * (b1 - r * (b2 - r * (b3 - r * (b4 - r * b5))))
+    return x4 + x4 * em1, factor * scale
 
 
 @njit(cache=True, fastmath=_FASTMATH, inline="always", error_model="numpy")
@@ -122,8 +150,9 @@ def _contact_load(gap, stiffness, a_hd, inv_hc, log_c, n, inv_cap, floor, x, raw
 
     phi is decreasing with phi' = s - 1, s = d ln rhs / d ln Q small, so Halley's
     iteration on x converges in 2-3 evaluations from the start (x, raw = h_raw(x));
-    a bracket on x catches any step that leaves it (bisection). Returns (film,
-    d ln h_f/d ln Q, delta, delta^(1/9), the root x).
+    a bracket on x catches any step that leaves it (bisection). The film's cap terms
+    follow small steps by series (:func:`_cap_step`). Returns (film, d ln h_f/d ln Q,
+    delta, delta^(1/9), the root x, the Martin load M(h_f) and dM/dh_f there).
     """
     lo = -math.inf
     hi = math.inf
@@ -133,10 +162,16 @@ def _contact_load(gap, stiffness, a_hd, inv_hc, log_c, n, inv_cap, floor, x, raw
     t = 0.0
     cheap = False
     film = floor
+    film_at = 0.0
+    m0 = 0.0
+    m1 = 0.0
+    m2 = 0.0
     dlf = 0.0
     d = 0.0
+    inv_k = 1.0 / k
+    x4, factor = _cap_terms(raw, inv_cap, k)  # the cap's terms, by series after small steps
     for _ in range(_SOLVE_MAX_ITERATIONS):
-        film, dlf, d2lf, on_floor = _capped_film(raw, inv_cap, n, floor, k)
+        film, dlf, d2lf, on_floor = _film_from_cap(raw, x4, factor, n, floor, k)
         delta_new = film - gap
         if delta_new > 0.0:
             r = delta_new / delta - 1.0 if cheap and delta > 0.0 else 1.0
@@ -154,6 +189,7 @@ def _contact_load(gap, stiffness, a_hd, inv_hc, log_c, n, inv_cap, floor, x, raw
         delta = delta_new
         inv_f = 1.0 / film
         m0, m1, m2 = _martin_terms(a_hd, film, inv_f, inv_hc, inv_oil)
+        film_at = film
         rhs_new = q_el + m0
         # phi = ln rhs - x; by series from the previous evaluation after a small step
         z = rhs_new / rhs - 1.0 if cheap else 1.0
@@ -197,14 +233,21 @@ def _contact_load(gap, stiffness, a_hd, inv_hc, log_c, n, inv_cap, floor, x, raw
         step = x_new - x
         if abs(step) <= _SERIES_STEP:
             raw = raw * _exp_small(-n * step)
+            x4, factor = _cap_step(x4, factor, -k * n * step, inv_k)
             cheap = True
         else:
             raw = math.exp(log_c - n * x_new)
+            x4, factor = _cap_terms(raw, inv_cap, k)
             cheap = False
         x = x_new
     # the state at the root x + d (|d| small): film, delta and delta^(1/9) by series
-    raw = raw * _exp_small(-n * d)
-    film, dlf, _, _ = _capped_film(raw, inv_cap, n, floor, k)
+    if abs(d) <= _SERIES_STEP:
+        raw = raw * _exp_small(-n * d)
+        x4, factor = _cap_step(x4, factor, -k * n * d, inv_k)
+    else:  # (the iteration cap was reached)
+        raw = math.exp(log_c - n * (x + d))
+        x4, factor = _cap_terms(raw, inv_cap, k)
+    film, dlf, _, _ = _film_from_cap(raw, x4, factor, n, floor, k)
     delta_new = film - gap
     if delta_new > 0.0:
         r = delta_new / delta - 1.0 if delta > 0.0 else 1.0
@@ -215,4 +258,13 @@ def _contact_load(gap, stiffness, a_hd, inv_hc, log_c, n, inv_cap, floor, x, raw
     else:
         delta_new = 0.0
         t = 0.0
-    return film, dlf, delta_new, t, x + d
+    # the Martin load and its slope at the final film: by Taylor from the last
+    # evaluation's m0, m1, m2 while h_f moved by at most 1e-5 of itself (errors ~1e-15
+    # in m0, ~1e-10 in m1, which enters only the deflection rate), else afresh
+    moved = film - film_at
+    if abs(moved) <= 1e-5 * film and film_at > 0.0:
+        m0 = m0 + moved * (m1 + 0.5 * m2 * moved)
+        m1 = m1 + m2 * moved
+    else:
+        m0, m1, _ = _martin_terms(a_hd, film, 1.0 / film, inv_hc, inv_oil)
+    return film, dlf, delta_new, t, x + d, m0, m1
