@@ -26,25 +26,45 @@ from pathlib import Path
 
 import mujoco
 import numpy as np
-from numba import njit
+from numba import carray, njit
 
 from bearing_mj import DEFAULT_PARAMETERS
 from bearing_mj.dynamics import Simulation
 from bearing_mj.dynamics import layout as L
 from bearing_mj.dynamics.kernel import bearing_forces
+from bearing_mj.dynamics.native import address_as_pointer
 from bearing_mj.contact.line_contact import MEMO_SIZE
 from bearing_mj.params import load_parameters
 
 
 @njit(cache=False)
-def replay(times, qposes, qvels, params, state, repeats):
-    qfrc = np.zeros(qposes.shape[1])
+def _replay(times, qposes, qvels, params_address, params_size, state_address, state_size,
+            repeats):
+    # the arrays as the native callback sees them: carrays without a reference count
+    # (numba's atomic increments and decrements on counted arrays would dominate)
+    params = carray(address_as_pointer(params_address), (params_size,), dtype=np.float64)
+    state = carray(address_as_pointer(state_address), (state_size,), dtype=np.float64)
+    nq = qposes.shape[1]
+    scratch = np.zeros(3 * nq)
+    base = scratch.ctypes.data
+    qpos = carray(address_as_pointer(base), (nq,), dtype=np.float64)
+    qvel = carray(address_as_pointer(base + 8 * nq), (nq,), dtype=np.float64)
+    qfrc = carray(address_as_pointer(base + 16 * nq), (nq,), dtype=np.float64)
     total = 0.0
     for _ in range(repeats):
         for i in range(times.size):
-            bearing_forces(times[i], qposes[i], qvels[i], qfrc, params, state)
+            for j in range(nq):
+                qpos[j] = qposes[i, j]
+                qvel[j] = qvels[i, j]
+            bearing_forces(times[i], qpos, qvel, qfrc, params, state)
             total += qfrc[0]
-    return total
+    return total + scratch[0]
+
+
+def replay(times, qposes, qvels, params, state, repeats):
+    """Every recorded call, ``repeats`` times, on ``state`` (changed in place)."""
+    return _replay(times, qposes, qvels, params.ctypes.data, params.size, state.ctypes.data,
+                   state.size, repeats)
 
 
 def record_calls(sim: Simulation, steps: int):

@@ -51,8 +51,12 @@ def test_record_columns_and_memo_fields_come_from_their_declarations():
     assert L.RECORD_COLUMNS[L.R_SCRATCH:L.R_SCRATCH + L.SCRATCH_WIDTH][8] == "roller_00_wall_a"
     assert L.SCRATCH_WIDTH == dict(L.STATE_HEADER_FIELDS)["scratch"]
     memo = [lc.MEMO_SPEED_BOUND, lc.MEMO_LOAD_BOUND, lc.MEMO_FILM_BOUND, lc.MEMO_LOG_LOAD,
-            lc.MEMO_HAS_LOAD]
+            lc.MEMO_HAS_LOAD, lc.MEMO_CONTACT_GAP, lc.MEMO_CONTACT_SPEED_LOW,
+            lc.MEMO_CONTACT_SPEED_HIGH]
     assert sorted(memo) == list(range(lc.MEMO_SIZE))
+    assert [name for name, _ in lc.MEMO_FIELDS] == ["speed_bound", "load_bound", "film_bound",
+                                                    "log_load", "has_load", "contact_gap",
+                                                    "contact_speed_low", "contact_speed_high"]
     with pytest.raises(ValueError, match="declared twice"):
         field_offsets([("a", 1), ("a", 2)])
 
