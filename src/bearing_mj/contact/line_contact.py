@@ -133,20 +133,31 @@ REGIME_CONTACT = 2
 
 
 @njit(cache=True, fastmath=_FASTMATH, inline="always", error_model="numpy")
-def _squeeze_force(g, g15, gap_rate, load, law):
-    """Rigid-cylinder squeeze film at the film gap g (``g15`` = g^-3/2), less its value
-    at the cut-off (starved extent: times the starved squeeze factor, the film between
-    the two menisci h = h_oil), limited smoothly to the quasi-static ``load``:
-    Q tanh(f_sq/Q)."""
+def _squeeze_extent(g, g15, law):
+    """The gap factor of the rigid-cylinder squeeze film C eta l R^1.5 (this) (-h_dot) at
+    the film gap g (``g15`` = g^-3/2): g^-3/2 less its value at the cut-off, or times the
+    starved squeeze factor (the film between the two menisci h = h_oil)."""
     inv_oil = law[LAW_INV_OIL_LAYER]
     if inv_oil > 0.0:
-        extent = g15 * starved_squeeze_factor(g * inv_oil)
-    else:
-        extent = g15 - law[LAW_INV_CUTOFF_POW15]
+        return g15 * starved_squeeze_factor(g * inv_oil)
+    return g15 - law[LAW_INV_CUTOFF_POW15]
+
+
+@njit(cache=True, fastmath=_FASTMATH, inline="always", error_model="numpy")
+def _limited_squeeze(extent, gap_rate, load, law):
+    """The squeeze film of gap factor ``extent``, limited smoothly to the quasi-static
+    ``load``: Q tanh(f_sq/Q)."""
     f_sq_raw = law[LAW_SQUEEZE_COEFFICIENT] * extent * (-gap_rate)
     if load > 0.0 and f_sq_raw != 0.0:
         return load * _tanh(f_sq_raw / load)
     return 0.0
+
+
+@njit(cache=True, fastmath=_FASTMATH, inline="always", error_model="numpy")
+def _squeeze_force(g, g15, gap_rate, load, law):
+    """Rigid-cylinder squeeze film at the film gap g (``g15`` = g^-3/2), limited to the
+    quasi-static ``load`` (:func:`_squeeze_extent`, :func:`_limited_squeeze`)."""
+    return _limited_squeeze(_squeeze_extent(g, g15, law), gap_rate, load, law)
 
 
 @njit(cache=True, fastmath=_FASTMATH, inline="always", error_model="numpy")
@@ -181,22 +192,30 @@ def _rolling_extent(g, g_inv_sqrt, law):
 
 
 @njit(cache=True, fastmath=_FASTMATH, inline="always", error_model="numpy")
-def _film_forces(gap, inv_gap, gap_rate, du, sum_signed, a_hd, load, law):
+def _film_forces_of(gap_rate, du, sum_signed, load, squeeze, shear, rolling, law):
+    """:func:`_film_forces` from the gap factors of the squeeze film, the Couette shear
+    and the rolling force (law-independent for one gap, film extent and cut-off)."""
+    normal = load + _limited_squeeze(squeeze, gap_rate, load, law)
+    if normal < 0.0:
+        normal = 0.0
+    power = -(normal - load) * gap_rate
+    tangential = -(law[LAW_SHEAR_COEFFICIENT] * shear * du)
+    power += -tangential * du
+    return normal, tangential, power, law[LAW_ROLLING_HD] * rolling * sum_signed
+
+
+@njit(cache=True, fastmath=_FASTMATH, inline="always", error_model="numpy")
+def _film_forces(gap, inv_gap, gap_rate, du, sum_signed, load, law):
     """Normal force, tangential force, power and rolling force of the film regime beyond
     the film-side blend and the boundary gap (no boundary friction, no EHL rolling
     force): Martin's load at the gap, the squeeze film limited to it, Couette shear and
     the rigid-isoviscous rolling force. The one implementation of that case, used by both
     entry points. ``inv_gap`` is 1/gap as the caller computed it."""
     g_inv_sqrt = 1.0 / math.sqrt(gap)
-    normal = load + _squeeze_force(gap, g_inv_sqrt * inv_gap, gap_rate, load, law)
-    if normal < 0.0:
-        normal = 0.0
-    power = -(normal - load) * gap_rate
-    shear = _couette_extent(gap, g_inv_sqrt, law)
-    tangential = -(law[LAW_SHEAR_COEFFICIENT] * shear * du)
-    power += -tangential * du
-    rolling = law[LAW_ROLLING_HD] * _rolling_extent(gap, g_inv_sqrt, law) * sum_signed
-    return normal, tangential, power, rolling
+    return _film_forces_of(gap_rate, du, sum_signed, load,
+                           _squeeze_extent(gap, g_inv_sqrt * inv_gap, law),
+                           _couette_extent(gap, g_inv_sqrt, law),
+                           _rolling_extent(gap, g_inv_sqrt, law), law)
 
 
 @njit(cache=True, fastmath=_FASTMATH, error_model="numpy", inline="always")
@@ -237,14 +256,55 @@ def line_contact_memo(gap, gap_rate, u_roller, u_counter, law, memo, at):
         load = _martin_load(gap, inv_gap, a_hd, law)
         if load >= memo[at + MEMO_LOAD_BOUND]:
             normal, tangential, power, rolling = _film_forces(
-                gap, inv_gap, gap_rate, u_roller - u_counter, u_roller + u_counter, a_hd,
-                load, law)
+                gap, inv_gap, gap_rate, u_roller - u_counter, u_roller + u_counter, load, law)
             return normal, tangential, power, REGIME_FILM, rolling
     known_contact = (gap < memo[at + MEMO_CONTACT_GAP] and memo[at + MEMO_HAS_LOAD] == 1.0
                      and memo[at + MEMO_CONTACT_SPEED_LOW] <= sum_eff
                      and sum_eff <= memo[at + MEMO_CONTACT_SPEED_HIGH])
     return _line_contact_renew(gap, gap_rate, u_roller, u_counter, law, memo, at, sum_eff,
                                known_contact)
+
+
+@njit(cache=True, fastmath=_FASTMATH, error_model="numpy", inline="always")
+def line_contact_memo_pair(gap, gap_rate, u_roller, u_counter, law_a, law_b, memo, at_a,
+                           at_b):
+    """:func:`line_contact_memo` of two laws at one gap and one pair of surface speeds
+    (a pocket wall's flat and its edge round where their laws are blended), each with
+    its own memo: ``(results of law_a, results of law_b)``, bit-identical to two calls.
+
+    Where both memos admit the film regime's short cut and both laws have the same
+    starved film extent (supply layer and entrainment floor), the starved factors of
+    the gap, which do not depend on the law, are evaluated once for both.
+    """
+    inv_oil = law_a[LAW_INV_OIL_LAYER]
+    if (inv_oil > 0.0 and law_b[LAW_INV_OIL_LAYER] == inv_oil
+            and law_b[LAW_ENTRAINMENT_FLOOR] == law_a[LAW_ENTRAINMENT_FLOOR]
+            and gap < law_a[LAW_FILM_CUTOFF] and gap < law_b[LAW_FILM_CUTOFF]):
+        sum_u = abs(u_roller + u_counter)
+        u0 = law_a[LAW_ENTRAINMENT_FLOOR]
+        sum_eff = math.sqrt(sum_u * sum_u + u0 * u0)
+        if (gap >= memo[at_a + MEMO_FILM_BOUND] and gap >= memo[at_b + MEMO_FILM_BOUND]
+                and sum_eff <= memo[at_a + MEMO_SPEED_BOUND]
+                and sum_eff <= memo[at_b + MEMO_SPEED_BOUND]):
+            inv_gap = 1.0 / gap
+            rho = gap * inv_oil
+            load_factor = starved_load_factor(rho)
+            load_a = law_a[LAW_HYDRO_COEFFICIENT] * sum_eff * inv_gap * load_factor
+            load_b = law_b[LAW_HYDRO_COEFFICIENT] * sum_eff * inv_gap * load_factor
+            if load_a >= memo[at_a + MEMO_LOAD_BOUND] and load_b >= memo[at_b + MEMO_LOAD_BOUND]:
+                g_inv_sqrt = 1.0 / math.sqrt(gap)
+                squeeze = g_inv_sqrt * inv_gap * starved_squeeze_factor(rho)
+                shear = g_inv_sqrt * starved_shear_factor(rho)
+                rolling = g_inv_sqrt * starved_rolling_factor(rho)
+                du = u_roller - u_counter
+                sum_signed = u_roller + u_counter
+                fa, ta, pa, ra = _film_forces_of(gap_rate, du, sum_signed, load_a, squeeze,
+                                                 shear, rolling, law_a)
+                fb, tb, pb, rb = _film_forces_of(gap_rate, du, sum_signed, load_b, squeeze,
+                                                 shear, rolling, law_b)
+                return (fa, ta, pa, REGIME_FILM, ra), (fb, tb, pb, REGIME_FILM, rb)
+    return (line_contact_memo(gap, gap_rate, u_roller, u_counter, law_a, memo, at_a),
+            line_contact_memo(gap, gap_rate, u_roller, u_counter, law_b, memo, at_b))
 
 
 @njit(cache=True, fastmath=_FASTMATH, error_model="numpy")
@@ -494,7 +554,7 @@ def _line_contact_full(gap, gap_rate, u_roller, u_counter, law, x_guess, known_c
         # shared with line_contact_memo
         if gap >= film * law[LAW_PURE_FILM_FACTOR] and gap >= law[LAW_BOUNDARY_GAP]:
             normal, tangential, power, rolling = _film_forces(gap, inv_gap, gap_rate, du,
-                                                              sum_signed, a_hd, load, law)
+                                                              sum_signed, load, law)
             return (normal, tangential, power, REGIME_FILM, film, 0.0, load, 0.0, rolling,
                     raw, load, math.nan)
         q_el = 0.0
@@ -574,4 +634,5 @@ __all__ = sorted(
        "FRICTION_LIMITING_SHEAR", "ROLLING_NONE", "ROLLING_FILM", "ROLLING_EHL",
        "MARTIN_COEFFICIENT", "SQUEEZE_COEFFICIENT", "DEFAULT_ENTRAINMENT_SPEED_FLOOR",
        "DEFAULT_FILM_THICKNESS_FLOOR", "line_contact", "line_contact_memo",
+       "line_contact_memo_pair",
        "line_contact_parameters", "line_contact_state"])

@@ -35,7 +35,8 @@ import math
 
 from numba import njit
 
-from ..contact.line_contact import LAW_FILM_CUTOFF, LAW_RADIUS, MEMO_SIZE, line_contact_memo
+from ..contact.line_contact import (LAW_FILM_CUTOFF, LAW_RADIUS, MEMO_SIZE, line_contact_memo,
+                                    line_contact_memo_pair)
 from .kernel_cache import source_keyed_njit
 from .layout import (DIVERGED_NON_FINITE, DIVERGED_PENETRATION, E_CAGE_LAND, E_CAGE_WINDAGE,
                      E_CHURNING, E_DRIVE, E_INNER, E_OUTER, E_ROLLER_DRAG, E_ROLLING_INNER,
@@ -269,14 +270,21 @@ def _pocket_wall(x, y, vx, vy, wk, r, xc, yc, vxc, vyc, wc, qx, qy, rx, ry, gap,
     f_roll = 0.0
     c_roller = 0.0   # the pressure's tangential part at the roller centre, 2 F_R R/r
     regime = 0
+    if 0.0 < phi < 1.0:   # the blend: both laws at one gap (their starved factors shared)
+        flat, edge = line_contact_memo_pair(gap, gap_rate, u_r, u_w, law_flat, law_edge,
+                                            state, at_flat, at_edge)
+    elif phi < 1.0:
+        flat = line_contact_memo(gap, gap_rate, u_r, u_w, law_flat, state, at_flat)
+        edge = (0.0, 0.0, 0.0, 0, 0.0)
+    else:
+        flat = (0.0, 0.0, 0.0, 0, 0.0)
+        edge = line_contact_memo(gap, gap_rate, u_r, u_w, law_edge, state, at_edge)
     if phi < 1.0:
-        fn, ft, _, regime, f_roll = line_contact_memo(gap, gap_rate, u_r, u_w, law_flat,
-                                                      state, at_flat)
+        fn, ft, _, regime, f_roll = flat
         c_roller = 2.0 * f_roll * (1.0 - phi) * law_flat[LAW_RADIUS] / r
         f_roll *= 1.0 - phi
     if phi > 0.0:
-        fe, te, _, regime_e, fe_roll = line_contact_memo(gap, gap_rate, u_r, u_w, law_edge,
-                                                         state, at_edge)
+        fe, te, _, regime_e, fe_roll = edge
         fn += phi * (fe - fn)
         ft += phi * (te - ft)
         f_roll += phi * fe_roll
