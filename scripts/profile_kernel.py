@@ -112,6 +112,10 @@ def main() -> None:
         saved = np.load(args.calls)
         calls = (saved["times"], saved["qpos"], saved["qvel"])
         state0 = saved["state"]
+        if state0.size != sim.state.size:
+            raise SystemExit(f"{args.calls}: its state array has {state0.size} numbers, "
+                             f"this build's {sim.state.size} (another memo layout): "
+                             "record the calls again with this build")
         sim.data.time = calls[0][-1]
     else:
         sim.step(int(round(args.settle_s / params.solver.timestep)))
