@@ -52,3 +52,22 @@ def test_the_document_reads_every_number_from_the_folders(tmp_path):
     assert text.count("paper inside the band") == 2
     assert "lower in 10 of 12 samples" in text and "not in every sample" in text
     assert "| 24000 r/min, 900 N, coupled | hottest node temperature (°C) | 55.5 |" in text
+    # one stage has no record yet: no total
+    assert "### The budget" not in text
+
+
+def test_the_budget_adds_the_stages_and_counts_the_unconverged(tmp_path):
+    first = coupled_stage(tmp_path / "one")
+    second = coupled_stage(tmp_path / "two")
+    record_time(second.directory, 1200.0, 2, (1.0, 1.0))   # resumed: 600 + 1200 s
+    text = study_markdown([first, second], "# T\n")
+    assert "The 2 stages took 40.0 min of wall time in all (10.0 + 30.0), against the " \
+           "budget of 30 min: over it." in text
+    assert "coupled samples ended" not in text   # all converged
+    rows = SweepResults.load(first.directory).rows()
+    rows[0]["status"] = "not_converged"
+    SweepResults.from_rows(rows).save(first.directory)
+    text = study_markdown([first], "# T\n")
+    assert "took 10.0 min of wall time in all (10.0), against the budget of 30 min: " \
+           "within it." in text
+    assert "1 coupled samples ended at the sweep's coupling iteration limit" in text

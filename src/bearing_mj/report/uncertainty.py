@@ -29,6 +29,8 @@ TIMING_FILE = "study_time.json"
 #: The paper's values at its points (Huang et al., section 5 and Fig. 8(b)): the mean
 #: pocket temperature at 24000 r/min, 100 N and 900 N.
 PAPER_POCKET_TEMPERATURE_C = {100.0: 37.2, 900.0: 44.4}
+#: The study's budget on the 2-core machine (minutes of wall time, all stages).
+BUDGET_MINUTES = 30.0
 
 
 @dataclass(frozen=True)
@@ -151,4 +153,33 @@ def study_markdown(stages: list[Stage], intro: str) -> str:
              "interval is in `sensitivity.csv` of each stage's report.", ""]
     for stage in stages:
         lines.append(stage_markdown(stage))
+    lines.append(budget_markdown(stages))
     return "\n".join(lines).rstrip() + "\n"
+
+
+def stage_wall_time(stage: Stage) -> float | None:
+    """The stage's recorded wall time (s), None if it has no record."""
+    path = stage.directory / TIMING_FILE
+    return json.loads(path.read_text())["wall_time_s"] if path.is_file() else None
+
+
+def budget_markdown(stages: list[Stage]) -> str:
+    """The study's total wall time against its budget, and how the samples that ended
+    not converged enter the bands (empty until every stage has a record)."""
+    walls = [stage_wall_time(s) for s in stages]
+    if any(w is None for w in walls):
+        return ""
+    total = sum(walls) / 60.0
+    verdict = "within it" if total <= BUDGET_MINUTES else "over it"
+    lines = ["### The budget", "",
+             f"The {len(stages)} stages took {total:.1f} min of wall time in all "
+             f"({' + '.join(f'{w / 60:.1f}' for w in walls)}), against the budget of "
+             f"{BUDGET_MINUTES:.0f} min: {verdict}."]
+    unconverged = sum(1 for s in stages if (s.directory / RESULTS_PARQUET).is_file()
+                      for row in SweepResults.load(s.directory).rows()
+                      if row.get("status") == "not_converged")
+    if unconverged:
+        lines.append(f"{unconverged} coupled samples ended at the sweep's coupling iteration "
+                     "limit not converged; they enter the bands with the outputs of their "
+                     "last iteration (the results table keeps their status).")
+    return "\n".join(lines + [""])
