@@ -65,9 +65,12 @@ def test_continuous_across_the_regime_boundary(law, ur, uw, rate):
                         abs_tol=1e-12 * max(1.0, below[6]))
     assert math.isclose(below[4], above[4], rel_tol=1e-6)
     # friction is continuous too unless the blend is a sharp switch (blend_width = 0)
+    # (on the contact side it is mu F, F that cancelled residue, so its absolute floor is
+    # F's: hypothesis found F = 1.1e-13 N above and 0 below of Q = 651 N, mu F 2.8e-14 N
+    # against 0)
     if law[13] > 0.0:
-        scale = max(abs(below[1]), abs(above[1]), 1e-12)
-        assert abs(below[1] - above[1]) <= 1e-5 * scale
+        assert math.isclose(below[1], above[1], rel_tol=1e-5,
+                            abs_tol=1e-12 * max(1.0, below[6]))
 
 
 @SETTINGS
