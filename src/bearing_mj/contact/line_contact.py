@@ -218,6 +218,21 @@ def _film_forces(gap, inv_gap, gap_rate, du, sum_signed, load, law):
                            _rolling_extent(gap, g_inv_sqrt, law), law)
 
 
+@njit(cache=True, fastmath=_FASTMATH, inline="always", error_model="numpy")
+def _effective_entrainment(u_roller, u_counter, law):
+    """Sum u_eff = sqrt(Sum u^2 + u0^2), the entrainment sum floored smoothly at u0."""
+    sum_u = abs(u_roller + u_counter)
+    u0 = law[LAW_ENTRAINMENT_FLOOR]
+    return math.sqrt(sum_u * sum_u + u0 * u0)
+
+
+@njit(cache=True, fastmath=_FASTMATH, inline="always", error_model="numpy")
+def _within_film_bounds(gap, sum_eff, memo, at):
+    """Whether the memo's film short cut may apply: the gap clears its film bound and
+    Sum u_eff stays within its speed bound (the load bound is checked after the load)."""
+    return gap >= memo[at + MEMO_FILM_BOUND] and sum_eff <= memo[at + MEMO_SPEED_BOUND]
+
+
 @njit(cache=True, fastmath=_FASTMATH, error_model="numpy", inline="always")
 def line_contact_memo(gap, gap_rate, u_roller, u_counter, law, memo, at):
     """:func:`line_contact` with a memo: it skips the film evaluation where it cannot
@@ -247,10 +262,8 @@ def line_contact_memo(gap, gap_rate, u_roller, u_counter, law, memo, at):
     h_c = law[LAW_FILM_CUTOFF]
     if not gap < h_c:
         return 0.0, 0.0, 0.0, REGIME_OUT_OF_RANGE, 0.0
-    sum_u = abs(u_roller + u_counter)
-    u0 = law[LAW_ENTRAINMENT_FLOOR]
-    sum_eff = math.sqrt(sum_u * sum_u + u0 * u0)
-    if gap >= memo[at + MEMO_FILM_BOUND] and sum_eff <= memo[at + MEMO_SPEED_BOUND]:
+    sum_eff = _effective_entrainment(u_roller, u_counter, law)
+    if _within_film_bounds(gap, sum_eff, memo, at):
         a_hd = law[LAW_HYDRO_COEFFICIENT] * sum_eff
         inv_gap = 1.0 / gap
         load = _martin_load(gap, inv_gap, a_hd, law)
@@ -280,12 +293,9 @@ def line_contact_memo_pair(gap, gap_rate, u_roller, u_counter, law_a, law_b, mem
     if (inv_oil > 0.0 and law_b[LAW_INV_OIL_LAYER] == inv_oil
             and law_b[LAW_ENTRAINMENT_FLOOR] == law_a[LAW_ENTRAINMENT_FLOOR]
             and gap < law_a[LAW_FILM_CUTOFF] and gap < law_b[LAW_FILM_CUTOFF]):
-        sum_u = abs(u_roller + u_counter)
-        u0 = law_a[LAW_ENTRAINMENT_FLOOR]
-        sum_eff = math.sqrt(sum_u * sum_u + u0 * u0)
-        if (gap >= memo[at_a + MEMO_FILM_BOUND] and gap >= memo[at_b + MEMO_FILM_BOUND]
-                and sum_eff <= memo[at_a + MEMO_SPEED_BOUND]
-                and sum_eff <= memo[at_b + MEMO_SPEED_BOUND]):
+        sum_eff = _effective_entrainment(u_roller, u_counter, law_a)
+        if (_within_film_bounds(gap, sum_eff, memo, at_a)
+                and _within_film_bounds(gap, sum_eff, memo, at_b)):
             inv_gap = 1.0 / gap
             rho = gap * inv_oil
             load_factor = starved_load_factor(rho)
@@ -520,9 +530,7 @@ def _line_contact_full(gap, gap_rate, u_roller, u_counter, law, x_guess, known_c
     inv_cap = law[LAW_INV_FILM_CAP]
     floor = law[LAW_FILM_FLOOR]
     inv_hc = law[LAW_INV_CUTOFF]
-    sum_u = abs(u_roller + u_counter)
-    u0 = law[LAW_ENTRAINMENT_FLOOR]
-    sum_eff = math.sqrt(sum_u * sum_u + u0 * u0)
+    sum_eff = _effective_entrainment(u_roller, u_counter, law)
     du = u_roller - u_counter
     sum_signed = u_roller + u_counter
     log_sum = math.log(sum_eff)
