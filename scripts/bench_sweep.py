@@ -4,12 +4,14 @@
     .venv/bin/python scripts/bench_sweep.py [--points 8] [--duration-s 0.01]
                                             [--executor local|dask] [--workers 2]
     .venv/bin/python scripts/bench_sweep.py --paper [--subset K] [--uncoupled] [--with-one]
+                                            [--out DIR]
 
 ``--paper`` runs models/paper_sweep.toml as a user does (every point settles; coupled
 unless ``--uncoupled``; its first ``--subset`` points only, if given) on ``--workers``
 workers and reports its wall time (goal: at most 5 minutes for all 15 coupled points on
 2 workers) and its parallel efficiency, measured against 1 worker with ``--with-one``
-(twice the cost) and otherwise estimated from how busy the workers were kept.
+(twice the cost) and otherwise estimated from how busy the workers were kept; ``--out``
+keeps the sweep's results (the 2-worker run) for ``bearing-mj report``.
 
 Runs the same sweep of ``--points`` uncoupled points (distinct speeds, fixed
 ``--duration-s`` of simulated time each) with 1 worker and with ``--workers`` workers,
@@ -102,7 +104,10 @@ def bench_paper(args) -> int:
     print(f"paper sweep: {len(sweep.points)} {kind} points, {args.executor} executor, "
           f"{n} workers, {os.cpu_count()} cores, load average {os.getloadavg()[0]:.2f} before")
     with tempfile.TemporaryDirectory(prefix="bench_paper_") as tmp:
-        sn, tn, bn = measure(args.executor, n, sweep, Path(tmp) / "many")
+        many = Path(args.out) if args.out else Path(tmp) / "many"
+        if args.out and many.exists():
+            sys.exit(f"--out {many}: the folder exists; a benchmark needs a fresh one")
+        sn, tn, bn = measure(args.executor, n, sweep, many)
         one = measure(args.executor, 1, sweep, Path(tmp) / "one") if args.with_one else None
     busy = bn / (n * tn)
     print(f"{n} workers: start-up {sn:.1f} s, sweep {tn:.1f} s ({tn / 60:.2f} min; goal for "
@@ -134,6 +139,9 @@ def main() -> int:
                         help="with --paper: the points without coupling")
     parser.add_argument("--with-one", action="store_true",
                         help="with --paper: also run on 1 worker to measure the efficiency")
+    parser.add_argument("--out", default=None,
+                        help="with --paper: keep the sweep's results in this new folder "
+                        "(for `bearing-mj report`)")
     args = parser.parse_args()
     if args.paper:
         return bench_paper(args)

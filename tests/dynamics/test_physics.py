@@ -53,13 +53,16 @@ def test_stationary_inner_ring_leaves_the_cage_at_rest(default_params, default_b
 
 
 def test_mujoco_trajectory_matches_an_independent_scipy_integration(default_params):
-    # at 1 us: RK4's own error at the default 2 us is 14 nm over this span with the
+    # at 0.25 us: RK4's own error at the default 2 us is 14 nm over this span with the
     # limiting-shear traction and the films' rolling force (0.6 nm with the traction
     # curve and no rolling force), above the 1 nm this comparison of frames, signs and
-    # force application asks; at 1 us it is 16 times smaller
-    params = default_params.replace(**{"solver.timestep": 1e-6})
+    # force application asks. The land-guided cage (200 um guide clearance, session 7)
+    # has a stiffer land film: the cage's radial velocity differs from the reference by
+    # 5.7e-4 / 1.5e-4 / 3.0e-5 of its scale at 1 / 0.5 / 0.25 us (it converges, at an
+    # order near 2.3 through the laws' onsets; 1e-4 asked)
+    params = default_params.replace(**{"solver.timestep": 0.25e-6})
     sim = Simulation(params)  # (the shared model is built at the default step)
-    sim.step(500)  # leave the exact ideal state, so that every contact is active
+    sim.step(2000)  # leave the exact ideal state, so that every contact is active
     duration, samples = 0.5e-3, 6
     t_ref, q_ref, v_ref = reference_trajectory(sim, duration, samples)
     steps = round(duration / params.solver.timestep)

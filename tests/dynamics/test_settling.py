@@ -49,20 +49,12 @@ def settled_then_continued(params):
     return settled, on.run(CONTINUATION_S)
 
 
-# 900 N was a strict xfail in session 4 (drift 0.010 with the cage pinned on the pocket
-# edges); in session 5 it drifted 0.0034 in 0.3 s. In session 6 a change of the contact
-# solve at the 1e-15 level (chaos amplifies it to 1e-3 m/s in 25 ms) let the fast search
-# stop at slip 0.502 (settled at 0.042 s), and the state drifts to 0.515 in 0.3 s, a
-# monotone approach with a time constant near 0.15 s: a slow mode that the search does
-# not root-find (its orbit mode damps in 50 ms here), and the window's block means over 3
-# revolutions cannot see it. Whether 900 N passes depends on where the chaotic search
-# stops, so it is a known failure, not a strict one (docs/MODEL.md section 7).
-NOT_SETTLED_AT_900_N = pytest.mark.xfail(
-    strict=False, reason="fast settling at 900 N can stop 0.01 short of the slip it "
-    "approaches over the next 0.3 s (a third slow mode; measured 0.502 -> 0.515)")
-
-
-@pytest.mark.parametrize("load_N", [100.0, pytest.param(900.0, marks=NOT_SETTLED_AT_900_N)])
+# 900 N was a known failure in sessions 4-6: with a 400 um guide clearance the cage rode
+# its rollers' pocket edges, the run was chaotic and the search stopped up to 0.013 short
+# of the slip it approached over the next 0.3 s. With the cage land-guided (200 um, its
+# radial play below the rollers' 0.14 mm play to the edges; docs/MODEL.md section 8.5)
+# it sits stationary on its land and drifts 0.002 (session 7).
+@pytest.mark.parametrize("load_N", [100.0, 900.0])
 def test_fast_settling_is_settled_within_a_tenth_of_a_second(default_params, load_N):
     p = default_params.replace(**{"operating.radial_load": load_N})
     assert p.solver.settle == "fast"

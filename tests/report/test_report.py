@@ -67,8 +67,12 @@ def test_figures_have_units_on_their_axes_and_legends(sweep_dir):
         "(a) 21000 r/min, 100 N", "(b) 24000 r/min, 100 N", "(c) 24000 r/min, 900 N"]
     # each panel on its own force scale, its peak in the title (N)
     for ax, title in zip(history.axes, titles):
-        peak = float(title.split(", peak ")[1].removesuffix(" N"))
-        assert ax.get_ylim()[1] == pytest.approx(1.1 * peak if peak > 0 else 1.0, rel=0.01)
+        shown = title.split(", peak ")[1].removesuffix(" N")
+        top = ax.get_ylim()[1]
+        if float(shown) == 0.0:
+            assert top == 1.0
+        else:  # the title rounds the peak (to 0.1 N below 10 N, to 1 N above)
+            assert f"{top / 1.1:.1f}" == shown if top / 1.1 < 10 else f"{top / 1.1:.0f}" == shown
 
 
 def row(speed, load, coupled, slip, status="ok", **more):

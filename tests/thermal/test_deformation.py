@@ -86,7 +86,7 @@ def test_guide_clearance_and_cage_temperature_hand(as_printed):
     d = thermal_deformation(as_printed, TEMPS)
     t_cage = (45 + 46 + 47 + 48) / 4
     assert d.cage_temperature == pytest.approx(t_cage)
-    land, od = 0.12446 + 400e-6, 0.12446
+    land, od = 0.12446 + as_printed.cage.guide_diametral_clearance, 0.12446
     expected = land * (1 + 11.7e-6 * 25) - od * (1 + 12.3e-6 * (t_cage - 25))
     assert d.guide_diametral_clearance == pytest.approx(expected, rel=1e-9)
 
@@ -105,7 +105,8 @@ def test_room_temperature_means_no_deformation(as_printed):
     assert d.inner_raceway_growth == d.outer_raceway_growth == d.roller_growth == 0.0
     assert d.diametral_clearance == pytest.approx(40e-6, rel=1e-9)
     assert d.pocket_clearances == pytest.approx((50e-6,) * 4)
-    assert d.guide_diametral_clearance == pytest.approx(400e-6)
+    assert d.guide_diametral_clearance == pytest.approx(as_printed.cage.guide_diametral_clearance)
+    assert as_printed.cage.guide_diametral_clearance == pytest.approx(200e-6)
 
 
 def test_closing_clearance_is_reported_not_raised(as_printed):
@@ -136,7 +137,7 @@ def test_apply_deformation_round_trip(as_printed):
     assert hot.geometry.roller_diameter == d.roller_diameter
     assert hot.pocket.clearance == pytest.approx(np.mean(d.pocket_clearances))
     assert g.guide_land_diameter == pytest.approx(
-        0.12486 + d.land_growth, rel=1e-12)
+        0.12446 + as_printed.cage.guide_diametral_clearance + d.land_growth, rel=1e-12)
     assert hot.lubricant == as_printed.lubricant  # the dynamics take d.viscosity
     assert np.allclose(d.wall_offsets(), d.roller_diameter / 2 + np.array(d.pocket_clearances))
 
