@@ -175,3 +175,25 @@ def test_the_first_coupled_run_is_never_the_last(default_params, law):
     assert not result.history[1]["full_window"]
     assert result.iterations == 3 and result.history[-1]["full_window"]
     assert cls.runs[-1] == pytest.approx(default_params.solver.window_revolutions)
+
+
+def test_near_the_fixed_point_the_exponent_is_fitted_to_every_coupled_run_not_one():
+    """From two earlier coupled runs on, the exponent is the least-squares slope through
+    the last run over them (the room-temperature first run stays out): an exact power law
+    is recovered whatever the first run says, and one neighbour's scatter is diluted."""
+    def run(x, q):
+        return RunLosses(x, HeatInputs(inner_race=q), 500.0)
+
+    law = [run(x, 100.0 * math.exp(0.8 * x)) for x in (0.03, 0.01, 0.0)]
+    runs = [run(0.7, 5000.0)] + law   # the first run is far off the law
+    heat, _ = modelled_losses(runs, -0.01)
+    assert heat.inner_race == pytest.approx(100.0 * math.exp(-0.008), rel=1e-12)
+    # scatter of +1 % on the nearest neighbour: the single secant would take
+    # 0.8 + ln(1.01)/0.01 = 1.795; the fit over both weighs it by its leverage
+    noisy = [runs[0], law[0], run(0.01, law[1].heat.inner_race * 1.01), law[2]]
+    heat, _ = modelled_losses(noisy, -0.01)
+    dxs, ys = [0.03, 0.01], [0.8 * 0.03, 0.8 * 0.01 + math.log(1.01)]
+    slope = sum(d * y for d, y in zip(dxs, ys)) / sum(d * d for d in dxs)
+    assert slope == pytest.approx(0.8 + 0.01 * math.log(1.01) / 0.001, rel=1e-12)
+    assert heat.inner_race == pytest.approx(100.0 * math.exp(-0.01 * slope), rel=1e-12)
+    assert abs(slope - 0.8) < abs(math.log(1.01) / 0.01)

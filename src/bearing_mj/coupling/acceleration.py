@@ -6,7 +6,12 @@ the film viscosity eta. So the dynamics' window-mean heat inputs are modelled be
 the runs as power laws of eta, Q_s(eta) = Q_s,b (eta/eta_b)^beta_s around the last run
 b, with each exponent beta_s (and the cage speed's, likewise) from the secant
 to the earlier run a nearest to b in ln eta (the first plain step lands far from the
-fixed point, where the deformed geometry, not only eta, sets the losses), kept within
+fixed point, where the deformed geometry, not only eta, sets the losses) while b has one
+such partner; from two on, the least-squares slope through b over all the earlier runs
+but the first (a multi-secant, as Anderson acceleration with memory m > 1: near the
+fixed point the runs lie a few tenths of a kelvin apart, where one neighbour's window
+scatter would decide the slope; the first run, at room temperature, stays out),
+kept within
 [-EXPONENT_BOUND, EXPONENT_BOUND] (the bound keeps scatter from extrapolating wildly;
 a negative exponent is a loss that grows as the oil thins, measured at heavy load where
 a hotter bearing's cage slips less and drives churning and drag faster), and the next
@@ -60,30 +65,48 @@ def partner(runs: list[RunLosses]) -> RunLosses | None:
     return min(others, key=lambda a: abs(a.log_viscosity - b.log_viscosity), default=None)
 
 
+def fitted_runs(runs: list[RunLosses]) -> list[RunLosses]:
+    """The earlier runs the exponents are fitted to: all but the first (and the last)
+    once there are two of them at an ln eta other than the last run's, else the
+    :func:`partner` alone (none with one run)."""
+    b = runs[-1]
+    later = [a for a in runs[1:-1] if a.log_viscosity != b.log_viscosity]
+    if len(later) >= 2:
+        return later
+    a = partner(runs)
+    return [] if a is None else [a]
+
+
 def modelled_losses(runs: list[RunLosses], x: float) -> tuple[HeatInputs, float]:
-    """Heat inputs and cage speed at ln eta = ``x``: the last run's, along the secant to
-    the run nearest to it in ln eta, exponents within +-EXPONENT_BOUND (the cage speed
+    """Heat inputs and cage speed at ln eta = ``x``: the last run's, along the power law
+    fitted to :func:`fitted_runs`, exponents within +-EXPONENT_BOUND (the cage speed
     too: two runs at nearly the same eta whose cage took different speeds, as at a
     point where it switches between states, must not extrapolate it without bound)."""
     b = runs[-1]
-    a = partner(runs)
+    fit = fitted_runs(runs)
     shift = x - b.log_viscosity
-    if a is None:   # one run: every loss with the first-guess exponent
+    if not fit:   # one run: every loss with the first-guess exponent
         scale = math.exp(FIRST_EXPONENT * shift)
         return (HeatInputs(**{f.name: getattr(b.heat, f.name) * scale
                               for f in fields(HeatInputs)}), b.cage_speed)
-    dx = b.log_viscosity - a.log_viscosity
-    values = {f.name: _power_law(getattr(a.heat, f.name), getattr(b.heat, f.name), dx, shift)
+    dxs = [a.log_viscosity - b.log_viscosity for a in fit]
+    values = {f.name: _power_law([getattr(a.heat, f.name) for a in fit],
+                                 getattr(b.heat, f.name), dxs, shift)
               for f in fields(HeatInputs)}
-    return HeatInputs(**values), _power_law(a.cage_speed, b.cage_speed, dx, shift)
+    return HeatInputs(**values), _power_law([a.cage_speed for a in fit], b.cage_speed,
+                                            dxs, shift)
 
 
-def _power_law(qa: float, qb: float, dx: float, shift: float) -> float:
-    """``qb`` moved by ``shift`` in ln eta along the secant exponent ln(qb/qa)/dx, kept
-    within +-EXPONENT_BOUND; below _SMALL_HEAT_W either end keeps ``qb``."""
-    if qa < _SMALL_HEAT_W or qb < _SMALL_HEAT_W:
+def _power_law(qa: list[float], qb: float, dxs: list[float], shift: float) -> float:
+    """``qb`` moved by ``shift`` in ln eta along the exponent of the least-squares line
+    through (0, ln qb) and the points (dx_i, ln qa_i) (with one point, its secant
+    ln(qa/qb)/dx), kept within +-EXPONENT_BOUND; below _SMALL_HEAT_W at any run,
+    ``qb`` unchanged."""
+    if qb < _SMALL_HEAT_W or min(qa) < _SMALL_HEAT_W:
         return qb
-    beta = min(max(math.log(qb / qa) / dx, -EXPONENT_BOUND), EXPONENT_BOUND)
+    slope = (sum(dx * math.log(q / qb) for q, dx in zip(qa, dxs))
+             / sum(dx * dx for dx in dxs))
+    beta = min(max(slope, -EXPONENT_BOUND), EXPONENT_BOUND)
     return qb * math.exp(beta * shift)
 
 
