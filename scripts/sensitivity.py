@@ -40,8 +40,8 @@ VARIATIONS = [
     ("pocket clearance", "pocket.clearance", [30e-6, 100e-6], ["30 um", "100 um"]),
     ("diametral clearance, cold (default 130 um)", "geometry.diametral_clearance",
      [100e-6, 160e-6], ["100 um", "160 um"]),
-    ("guide clearance (diametral)", "cage.guide_diametral_clearance", [200e-6, 800e-6],
-     ["200 um", "800 um"]),
+    ("guide clearance (diametral, default 200 um)", "cage.guide_diametral_clearance",
+     [150e-6, 270e-6, 400e-6], ["150 um", "270 um", "400 um (sessions 1-6)"]),
 ]
 #: A variation that moves the slip by more than this is flagged as first-order.
 FIRST_ORDER_SLIP = 0.05
