@@ -2,7 +2,7 @@
 # Set up (if needed) and run the main job on the default bearing (paper Table 1 and 2):
 # the paper's 24000 r/min, 100 N operating point with thermal-mechanical coupling
 # (dynamics to a steady cage slip, thermal network, deformation and viscosity, repeated
-# until the temperatures converge; about 1.5 minutes on two cores after set-up). Results: runs/demo/.
+# until the temperatures converge; about 20 s on two cores after set-up). Results: runs/demo/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh

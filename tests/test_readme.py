@@ -30,7 +30,7 @@ BIN = Path(sys.executable).parent
 SHORT = 0.0002
 #: Commands not run, and why.
 SKIPPED = {
-    "scripts/demo.sh": "the main job: a full coupled solve, minutes on two cores",
+    "scripts/demo.sh": "the main job: a full coupled solve (set-up included, up to minutes)",
     "scripts/test.sh": "runs this very test suite (CI runs it)",
     "rerun": "opens the Rerun viewer, a window",
 }
