@@ -29,6 +29,7 @@ class LawDynamics(NoisyDynamics):
     rising = ("roller_churning", "roller_drag")   # grow as the oil thins (cage slips less)
     runs: list = []         # window (revolutions) of every run
     tolerances: list = []   # fast-settle tolerance of every run (None: the parameters')
+    kept: list = []         # whether each run kept its start's running spins
 
     def __init__(self, params, viscosity=None, **kwargs):
         super().__init__(params)
@@ -53,6 +54,7 @@ class LawDynamics(NoisyDynamics):
 
     def run(self, duration=None, progress=None):
         type(self).tolerances.append(getattr(self, "fast_settle_tolerance", None))
+        type(self).kept.append(getattr(self, "keep_spins", False))
         result = super().run(duration, progress)
         speed = IDEAL_RPM * (1.0 - self.slip())
         return type(result)(**{**result.__dict__, "losses_W": self.losses(),
@@ -85,7 +87,7 @@ def exact_fixed_point(params, cls):
 def law(default_params, monkeypatch):
     def make(**attrs):
         cls = type("Dynamics", (LawDynamics,), {"cold": default_params, "runs": [],
-                                                "tolerances": [], **attrs})
+                                                "tolerances": [], "kept": [], **attrs})
         monkeypatch.setattr(solver, "Simulation", cls)
         return cls
     return make
@@ -114,6 +116,9 @@ def test_the_loop_reaches_the_fixed_point_in_four_runs(default_params, law):
     assert tolerances[:2] == [None, None]
     assert tolerances[2:] == pytest.approx([solver.WARM_SETTLE_FRACTION * tol]
                                            * (len(tolerances) - 2))
+    # and keep their start's running spins; the uncoupled and first re-balance them
+    kept = list(cls.kept)[:len(tolerances)]
+    assert kept[:2] == [False, False] and all(kept[2:])
 
 
 def test_a_loss_that_rose_as_the_oil_thinned_is_extrapolated_upwards_within_the_bound():

@@ -115,3 +115,32 @@ def test_fast_settling_gives_the_slip_of_the_long_plain_settle(default_params, s
     # the plain criterion stops while the slip still moves by up to its tolerance per
     # check span, so the two agree to about that tolerance, not better
     assert abs(fast.cage_slip_rate - plain.cage_slip_rate) < p.solver.steady_slip_tolerance
+
+
+def test_a_warm_start_that_keeps_its_spins_is_settled_without_a_frozen_balance(
+        default_params, default_bearing, monkeypatch):
+    """keep_spins: the fast search and the window start with the spins the start state
+    had run to (none of them set by balance_spins); without it every probe re-balances."""
+    from bearing_mj.dynamics import runner, settling
+    calls = []
+
+    def counting(sim, *args):
+        calls.append(sim.data.time)
+        return original(sim, *args)
+
+    original = settling.balance_spins
+    monkeypatch.setattr(settling, "balance_spins", counting)
+    monkeypatch.setattr(runner, "balance_spins", counting)
+    cold = Simulation(default_params, bearing=default_bearing)
+    first = cold.run()
+    assert len(calls) >= 2   # every probe and the window of a cold start
+    calls.clear()
+    warm = Simulation(default_params, bearing=default_bearing)
+    warm.keep_spins = True
+    warm.set_start(cold.current_state())
+    result = warm.run()
+    assert calls == []
+    assert result.status == "ok" and result.settle_time_s is not None
+    # the same steady state as the cold start's, to the settling tolerance
+    tolerance = default_params.solver.steady_slip_tolerance
+    assert abs(result.cage_slip_rate - first.cage_slip_rate) < tolerance

@@ -26,7 +26,8 @@ Two phases (docs/MODEL.md section 10):
 Every step but the first is the secant step of :mod:`.acceleration`. The first coupled
 run starts from temperatures that the room-temperature run's losses only estimate, so
 it measures ``FIRST_WINDOW_FRACTION`` of the window and is never the last; every later
-warm-started run's fast settle ends at ``WARM_SETTLE_FRACTION`` of the slip tolerance.
+warm-started run's fast settle ends at ``WARM_SETTLE_FRACTION`` of the slip tolerance
+and keeps the rollers' running spins (``Simulation.keep_spins``; docs/MODEL.md section 7).
 Convergence
 needs a run with the full window, a temperature change below the tolerance, and a cage
 slip within ``solver.steady_slip_tolerance`` of the slip the secant model of the runs
@@ -269,6 +270,7 @@ def couple(params: BearingParameters, *, duration: float | None = None,
         if iteration > 1:   # the first starts from the cold slip, far from its own
             sim.fast_settle_tolerance = (WARM_SETTLE_FRACTION
                                          * params.solver.steady_slip_tolerance)
+            sim.keep_spins = True   # the last run's running spins, not a frozen balance
         sim.set_start(state)
         result = sim.run(duration, dynamics_progress(state.time))
         runs += 1

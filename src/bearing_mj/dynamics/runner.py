@@ -95,6 +95,13 @@ class Simulation:
     #: ``solver.steady_slip_tolerance``); the plain settle that takes over if it does not
     #: get there keeps the parameters' (coupling.solver tightens it for warm starts).
     fast_settle_tolerance: float | None = None
+    #: Whether the start state's roller spins come from a running bearing near this
+    #: one's steady state (a warm start of the coupling loop): the fast settle then keeps
+    #: them as they are instead of setting them to the frozen state's balance before
+    #: every probe and the window. The running rollers' mean spin settles away from any
+    #: frozen-state balance (impacts, vibration), and re-balancing restarts a slow mode
+    #: of orbit and spin from there at every run (docs/MODEL.md section 7).
+    keep_spins: bool = False
 
     def __init__(self, params: BearingParameters, *, bearing: BearingModel | None = None,
                  viscosity: float | None = None, wall_offsets: np.ndarray | None = None,
@@ -354,7 +361,8 @@ class Simulation:
             shift = search.next_shift(self.ideal_cage_speed)
             shift_slow_modes(self.data.qpos, self.data.qvel, self.roller_origins, shift, 0.0)
             if search.settled(tolerance, self.ideal_cage_speed):
-                balance_spins(self)
+                if not self.keep_spins:
+                    balance_spins(self)
                 self.step(int(round(search.relax / self.params.solver.timestep)))
                 return None if self.diverged() else self.data.time
         return None

@@ -19,6 +19,10 @@ radial positions and the cage's place on its land take milliseconds.
   secant through dynamic probes does not resolve it. Before each probe the spins are
   therefore set by a root-find on the kernel itself at the frozen state: the common
   spin at which the spin torques of all rollers sum to zero (:func:`balance_spins`).
+  A warm start whose spins already run (``Simulation.keep_spins``, the coupling loop's
+  later runs) keeps them instead: where the pocket impacts are strong the running mean
+  spin lies off every frozen-state balance, and re-setting it would restart the slow
+  mode from there.
 
 Settled when the secant step still ahead moves the cage slip by less than half the
 steady-slip tolerance; the runner then measures its window from that state.
@@ -150,8 +154,10 @@ class FastSettling:
     k: float | None = None      # the last damping slope d(rate)/d(speed) (1/s)
 
     def probe(self, sim) -> Probe | None:
-        """Balance the spins, run one probe on ``sim`` (None if it diverged)."""
-        balance_spins(sim)
+        """Balance the spins (unless ``sim.keep_spins``), run one probe on ``sim`` (None
+        if it diverged)."""
+        if not sim.keep_spins:
+            balance_spins(sim)
         dt = sim.params.solver.timestep
         sim.step(int(round(self.relax / dt)))
         chunk = max(1, int(round(self.measure / dt / self.samples)))
