@@ -71,3 +71,9 @@ def test_the_budget_adds_the_stages_and_counts_the_unconverged(tmp_path):
     assert "took 10.0 min of wall time in all (10.0), against the budget of 30 min: " \
            "within it." in text
     assert "1 coupled samples ended at the sweep's coupling iteration limit" in text
+    assert "seized" not in text
+    rows[1]["status"] = "seized"
+    SweepResults.from_rows(rows).save(first.directory)
+    text = study_markdown([first], "# T\n")
+    assert "1 coupled samples ended at the sweep's coupling iteration limit" in text
+    assert "1 coupled samples seized (a clearance closed under thermal growth" in text

@@ -175,11 +175,16 @@ def budget_markdown(stages: list[Stage]) -> str:
              f"The {len(stages)} stages took {total:.1f} min of wall time in all "
              f"({' + '.join(f'{w / 60:.1f}' for w in walls)}), against the budget of "
              f"{BUDGET_MINUTES:.0f} min: {verdict}."]
-    unconverged = sum(1 for s in stages if (s.directory / RESULTS_PARQUET).is_file()
-                      for row in SweepResults.load(s.directory).rows()
-                      if row.get("status") == "not_converged")
+    statuses = [row.get("status") for s in stages if (s.directory / RESULTS_PARQUET).is_file()
+                for row in SweepResults.load(s.directory).rows()]
+    unconverged, seized = statuses.count("not_converged"), statuses.count("seized")
     if unconverged:
         lines.append(f"{unconverged} coupled samples ended at the sweep's coupling iteration "
                      "limit not converged; they enter the bands with the outputs of their "
                      "last iteration (the results table keeps their status).")
+    if seized:
+        lines.append(f"{seized} coupled samples seized (a clearance closed under thermal "
+                     "growth; the results table's message says which and by how much); they "
+                     "enter the bands with the temperatures at which it closed and the "
+                     "outputs of their last dynamics run.")
     return "\n".join(lines + [""])
