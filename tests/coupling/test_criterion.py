@@ -197,8 +197,13 @@ def test_near_the_fixed_point_the_exponent_is_fitted_to_every_coupled_run_not_on
     # 0.8 + ln(1.01)/0.01 = 1.795; the fit over both weighs it by its leverage
     noisy = [runs[0], law[0], run(0.01, law[1].heat.inner_race * 1.01), law[2]]
     heat, _ = modelled_losses(noisy, -0.01)
-    dxs, ys = [0.03, 0.01], [0.8 * 0.03, 0.8 * 0.01 + math.log(1.01)]
-    slope = sum(d * y for d, y in zip(dxs, ys)) / sum(d * d for d in dxs)
-    assert slope == pytest.approx(0.8 + 0.01 * math.log(1.01) / 0.001, rel=1e-12)
+    # least squares through the last run: (0.03 * 0.024 + 0.01 * (0.008 + ln 1.01)) / 0.001
+    slope = 0.8 + 10.0 * math.log(1.01)
     assert heat.inner_race == pytest.approx(100.0 * math.exp(-0.01 * slope), rel=1e-12)
-    assert abs(slope - 0.8) < abs(math.log(1.01) / 0.01)
+    # against the single secant to the nearest run, exponent 0.8 + 100 ln 1.01
+    secant = 0.8 + 100.0 * math.log(1.01)
+    assert abs(math.log(heat.inner_race / 100.0) + 0.01 * 0.8) < abs(0.01 * (secant - 0.8)) / 5
+    # a run whose heat of a source is below the floor leaves the fit, not the source
+    quiet = [runs[0], run(0.03, 1e-6), law[1], law[2]]
+    heat, _ = modelled_losses(quiet, -0.01)
+    assert heat.inner_race == pytest.approx(100.0 * math.exp(-0.01 * 0.8), rel=1e-12)

@@ -8,9 +8,12 @@ b, with each exponent beta_s (and the cage speed's, likewise) from the secant
 to the earlier run a nearest to b in ln eta (the first plain step lands far from the
 fixed point, where the deformed geometry, not only eta, sets the losses) while b has one
 such partner; from two on, the least-squares slope through b over all the earlier runs
-but the first (a multi-secant, as Anderson acceleration with memory m > 1: near the
+but the first (a multi-secant, as Anderson acceleration with memory m > 1). Near the
 fixed point the runs lie a few tenths of a kelvin apart, where one neighbour's window
-scatter would decide the slope; the first run, at room temperature, stays out),
+scatter would decide a single secant; in the fit each run weighs as its distance
+squared, so the farthest coupled run (the first, a kelvin or two off) carries most of
+the slope and the near runs' scatter is diluted. The first run, at room temperature,
+where the deformed geometry and not only eta sets the losses, stays out;
 kept within
 [-EXPONENT_BOUND, EXPONENT_BOUND] (the bound keeps scatter from extrapolating wildly;
 a negative exponent is a loss that grows as the oil thins, measured at heavy load where
@@ -99,13 +102,14 @@ def modelled_losses(runs: list[RunLosses], x: float) -> tuple[HeatInputs, float]
 
 def _power_law(qa: list[float], qb: float, dxs: list[float], shift: float) -> float:
     """``qb`` moved by ``shift`` in ln eta along the exponent of the least-squares line
-    through (0, ln qb) and the points (dx_i, ln qa_i) (with one point, its secant
-    ln(qa/qb)/dx), kept within +-EXPONENT_BOUND; below _SMALL_HEAT_W at any run,
-    ``qb`` unchanged."""
-    if qb < _SMALL_HEAT_W or min(qa) < _SMALL_HEAT_W:
+    through (0, ln qb) and the points (dx_i, ln qa_i) whose heat is at least
+    _SMALL_HEAT_W (with one point, its secant ln(qa/qb)/dx), kept within
+    +-EXPONENT_BOUND; ``qb`` unchanged when it or every earlier run is below that."""
+    points = [(q, dx) for q, dx in zip(qa, dxs) if q >= _SMALL_HEAT_W]
+    if qb < _SMALL_HEAT_W or not points:
         return qb
-    slope = (sum(dx * math.log(q / qb) for q, dx in zip(qa, dxs))
-             / sum(dx * dx for dx in dxs))
+    slope = (sum(dx * math.log(q / qb) for q, dx in points)
+             / sum(dx * dx for _, dx in points))
     beta = min(max(slope, -EXPONENT_BOUND), EXPONENT_BOUND)
     return qb * math.exp(beta * shift)
 

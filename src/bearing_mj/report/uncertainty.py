@@ -165,7 +165,7 @@ def stage_wall_time(stage: Stage) -> float | None:
 
 def budget_markdown(stages: list[Stage]) -> str:
     """The study's total wall time against its budget, and how the samples that ended
-    not converged enter the bands (empty until every stage has a record)."""
+    not converged or seized enter the bands (empty until every stage has a record)."""
     walls = [stage_wall_time(s) for s in stages]
     if any(w is None for w in walls):
         return ""
