@@ -18,7 +18,7 @@ pytestmark = pytest.mark.slow
 #: At 12000 r/min the room-temperature run's cage wanders (orbit "disordered", speed
 #: fluctuation 2.6 %) and its window needs all ten revolutions to give the slip to 0.001:
 #: 0.90 s at 605 r/min of cage speed, so the point takes 1.41 s in three runs (session 7,
-#: land-guided default). The budget is spent on measuring, not on settling or coupling.
+#: 200 um guide-clearance default). The budget is spent on measuring, not on settling or coupling.
 SLOW_CAGE_WINDOW = pytest.mark.xfail(
     strict=False, reason="12000 r/min: the uncoupled run's ten-revolution window alone is "
     "0.90 s (cage at 605 r/min, disordered); measured 1.41 s in 3 runs")

@@ -51,8 +51,9 @@ def settled_then_continued(params):
 
 # 900 N was a known failure in sessions 4-6: with a 400 um guide clearance the cage rode
 # its rollers' pocket edges, the run was chaotic and the search stopped up to 0.013 short
-# of the slip it approached over the next 0.3 s. With the cage land-guided (200 um, its
-# radial play below the rollers' 0.14 mm play to the edges; docs/MODEL.md section 8.5)
+# of the slip it approached over the next 0.3 s. With the 200 um guide clearance (the
+# cage's eccentricity leaves its rollers most of their play to the edges; docs/MODEL.md
+# section 8.5)
 # it sits stationary on its land and drifts 0.002 (session 7).
 @pytest.mark.parametrize("load_N", [100.0, 900.0])
 def test_fast_settling_is_settled_within_a_tenth_of_a_second(default_params, load_N):
