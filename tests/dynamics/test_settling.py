@@ -122,7 +122,7 @@ def test_a_warm_start_that_keeps_its_spins_is_settled_without_a_frozen_balance(
         default_params, default_bearing, monkeypatch):
     """keep_spins: the fast search and the window start with the spins the start state
     had run to (none of them set by balance_spins); without it every probe re-balances."""
-    from bearing_mj.dynamics import runner, settling
+    from bearing_mj.dynamics import settling
     calls = []
 
     def counting(sim, *args):
@@ -130,8 +130,7 @@ def test_a_warm_start_that_keeps_its_spins_is_settled_without_a_frozen_balance(
         return original(sim, *args)
 
     original = settling.balance_spins
-    monkeypatch.setattr(settling, "balance_spins", counting)
-    monkeypatch.setattr(runner, "balance_spins", counting)
+    monkeypatch.setattr(settling, "balance_spins", counting)   # prepare_spins calls it
     cold = Simulation(default_params, bearing=default_bearing)
     first = cold.run()
     assert len(calls) >= 2   # every probe and the window of a cold start

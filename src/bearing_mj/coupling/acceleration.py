@@ -5,9 +5,7 @@ the dynamics is expensive, and its response to the temperatures passes mostly th
 the film viscosity eta. So the dynamics' window-mean heat inputs are modelled between
 the runs as power laws of eta, Q_s(eta) = Q_s,b (eta/eta_b)^beta_s around the last run
 b, with each exponent beta_s (and the cage speed's, likewise) from the secant
-to the earlier run a nearest to b in ln eta (the first plain step lands far from the
-fixed point, where the deformed geometry, not only eta, sets the losses) while b has one
-such partner; from two on, the least-squares slope through b over all the earlier runs
+to the earlier run a nearest to b in ln eta while b has one such partner; from two on, the least-squares slope through b over all the earlier runs
 but the first (a multi-secant, as Anderson acceleration with memory m > 1). Near the
 fixed point the runs lie a few tenths of a kelvin apart, where one neighbour's window
 scatter would decide a single secant; in the fit each run weighs as its distance

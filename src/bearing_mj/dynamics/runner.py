@@ -39,7 +39,7 @@ from .initial_state import (StartState, kinematic_start, paper_ideal_cage_speed,
 from .kernel_parameters import kernel_parameters
 from .resets import ChunkStart, report_reset
 from .results import DynamicsResult, WallStatistics
-from .settling import FastSettling, balance_spins, shift_slow_modes
+from .settling import FastSettling, prepare_spins, shift_slow_modes
 from .validity import contact_validity, edge_walls, peak_contact_pressures
 
 #: Steps per mj_step call (one Python round trip per chunk): 1 ms at 2 us.
@@ -361,8 +361,7 @@ class Simulation:
             shift = search.next_shift(self.ideal_cage_speed)
             shift_slow_modes(self.data.qpos, self.data.qvel, self.roller_origins, shift, 0.0)
             if search.settled(tolerance, self.ideal_cage_speed):
-                if not self.keep_spins:
-                    balance_spins(self)
+                prepare_spins(self)
                 self.step(int(round(search.relax / self.params.solver.timestep)))
                 return None if self.diverged() else self.data.time
         return None

@@ -119,6 +119,13 @@ def balance_spins(sim) -> float | None:
     return float(root)
 
 
+def prepare_spins(sim) -> None:
+    """Before a probe or the window: :func:`balance_spins`, unless ``sim.keep_spins`` (a
+    warm start whose spins already run keeps them)."""
+    if not sim.keep_spins:
+        balance_spins(sim)
+
+
 @dataclass(frozen=True)
 class Probe:
     """One probe: mean cage speed (rad/s), orbit rate (dL/dt)/I_orbit (rad/s^2), mean
@@ -156,8 +163,7 @@ class FastSettling:
     def probe(self, sim) -> Probe | None:
         """Balance the spins (unless ``sim.keep_spins``), run one probe on ``sim`` (None
         if it diverged)."""
-        if not sim.keep_spins:
-            balance_spins(sim)
+        prepare_spins(sim)
         dt = sim.params.solver.timestep
         sim.step(int(round(self.relax / dt)))
         chunk = max(1, int(round(self.measure / dt / self.samples)))
