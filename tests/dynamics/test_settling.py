@@ -13,6 +13,7 @@ from bearing_mj.dynamics.settling import (orbital_angular_momentum, orbital_iner
                                           shift_slow_modes)
 
 CONTINUATION_S = 0.3
+START_SPAN_S = 0.025
 
 
 def test_a_rigid_rotation_increment_adds_inertia_times_speed_to_the_orbit(default_params,
@@ -53,22 +54,38 @@ def settled_then_continued(params):
 # its rollers' pocket edges, the run was chaotic and the search stopped up to 0.013 short
 # of the slip it approached over the next 0.3 s. With the 200 um guide clearance (the
 # cage's eccentricity leaves its rollers most of their play to the edges; docs/MODEL.md
-# section 8.5)
-# it sits stationary on its land and drifts 0.002 (session 7).
-@pytest.mark.parametrize("load_N", [100.0, 900.0])
-def test_fast_settling_is_settled_within_a_tenth_of_a_second(default_params, load_N):
-    p = default_params.replace(**{"operating.radial_load": load_N})
+# section 8.5) it sits stationary on its land (session 7). 12000 r/min and 700 N are the
+# points where the one-phase search of session 7 stopped 0.011 and 0.023 short, measured
+# on its first 25 ms after the settle: a window that runs long enough hides that in its
+# mean, so the slip at the start of the window is checked as well (session 8).
+@pytest.mark.parametrize("speed_rpm, load_N", [(24000.0, 100.0), (24000.0, 900.0),
+                                               (12000.0, 100.0), (24000.0, 700.0)])
+def test_fast_settling_is_settled_within_a_tenth_of_a_second(default_params, speed_rpm,
+                                                             load_N):
+    p = default_params.replace(**{"operating.speed": speed_rpm * math.pi / 30,
+                                  "operating.radial_load": load_N})
     assert p.solver.settle == "fast"
     settled, continued = settled_then_continued(p)
     assert settled.status == "ok", settled.message
     assert settled.settle_time_s <= 0.1
-    drift = abs(continued.cage_slip_rate - settled.cage_slip_rate)
-    print(f"{load_N:.0f} N: settled at {settled.settle_time_s:.3f} s, slip "
-          f"{settled.cage_slip_rate:.4f}, over the next {CONTINUATION_S} s "
-          f"{continued.cage_slip_rate:.4f}")
-    assert drift < p.solver.steady_slip_tolerance
+    at_start = slip_over_first(settled, START_SPAN_S)
+    print(f"{speed_rpm:.0f} r/min, {load_N:.0f} N: settled at {settled.settle_time_s:.3f} s, "
+          f"slip {at_start:.4f} over the first {START_SPAN_S} s, {settled.cage_slip_rate:.4f}"
+          f" over the window, over the next {CONTINUATION_S} s {continued.cage_slip_rate:.4f}")
+    tolerance = p.solver.steady_slip_tolerance
+    assert abs(continued.cage_slip_rate - settled.cage_slip_rate) < tolerance
+    assert abs(continued.cage_slip_rate - at_start) < tolerance
     assert math.isfinite(continued.drive_power_W)
     check_window(settled, p)
+
+
+def slip_over_first(result, span):
+    """Cage slip over the first ``span`` s of ``result``'s window, from its recorded cage
+    angle."""
+    t, angle = result.timeseries["time"], result.timeseries["cage_angle"]
+    k = int(np.searchsorted(t, t[0] + span))
+    speed = (angle[k] - angle[0]) / (t[k] - t[0])
+    return 1.0 - speed / (result.ideal_cage_speed_rpm * math.pi / 30)
 
 
 def check_window(result, params):
@@ -130,7 +147,7 @@ def test_a_warm_start_that_keeps_its_spins_is_settled_without_a_frozen_balance(
         return original(sim, *args)
 
     original = settling.balance_spins
-    monkeypatch.setattr(settling, "balance_spins", counting)   # prepare_spins calls it
+    monkeypatch.setattr(settling, "balance_spins", counting)   # every first-phase probe calls it
     cold = Simulation(default_params, bearing=default_bearing)
     first = cold.run()
     assert len(calls) >= 2   # every probe and the window of a cold start

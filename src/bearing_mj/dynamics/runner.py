@@ -39,7 +39,7 @@ from .initial_state import (StartState, kinematic_start, paper_ideal_cage_speed,
 from .kernel_parameters import kernel_parameters
 from .resets import ChunkStart, report_reset
 from .results import DynamicsResult, WallStatistics
-from .settling import FastSettling, prepare_spins, shift_slow_modes
+from .settling import FastSettling, shift_slow_modes, spin_rate_slope
 from .validity import contact_validity, edge_walls, peak_contact_pressures
 
 #: Steps per mj_step call (one Python round trip per chunk): 1 ms at 2 us.
@@ -97,10 +97,10 @@ class Simulation:
     fast_settle_tolerance: float | None = None
     #: Whether the start state's roller spins come from a running bearing near this
     #: one's steady state (a warm start of the coupling loop): the fast settle then keeps
-    #: them as they are instead of setting them to the frozen state's balance before
-    #: every probe and the window. The running rollers' mean spin settles away from any
-    #: frozen-state balance (impacts, vibration), and re-balancing restarts a slow mode
-    #: of orbit and spin from there at every run (docs/MODEL.md section 7).
+    #: them running from its first probe (its second phase) instead of first setting
+    #: them to the frozen state's balance. The running rollers' mean spin settles away
+    #: from any frozen-state balance, and re-balancing restarts a slow mode of orbit and
+    #: spin from there (docs/MODEL.md section 7).
     keep_spins: bool = False
 
     def __init__(self, params: BearingParameters, *, bearing: BearingModel | None = None,
@@ -350,8 +350,11 @@ class Simulation:
         search = FastSettling()
         tolerance = (self.fast_settle_tolerance if self.fast_settle_tolerance is not None
                      else self.params.solver.steady_slip_tolerance)
+        g = self.geometry
+        spin_per_orbit = g.outer_raceway_radius / g.roller_radius
+        running = self.keep_spins   # second phase: the spins run, their mean by Newton
         for _ in range(search.max_probes):
-            probe = search.probe(self)
+            probe = search.probe(self, balance=not running)
             if probe is None:
                 return None
             slip = cage_slip_ratio(probe.speed, self.ideal_cage_speed)
@@ -359,9 +362,11 @@ class Simulation:
             if progress:
                 progress(self.data.time, "settling (fast)", slip)
             shift = search.next_shift(self.ideal_cage_speed)
-            shift_slow_modes(self.data.qpos, self.data.qvel, self.roller_origins, shift, 0.0)
-            if search.settled(tolerance, self.ideal_cage_speed):
-                prepare_spins(self)
+            spin = search.next_spin_shift(probe, spin_rate_slope(self)) if running else 0.0
+            shift_slow_modes(self.data.qpos, self.data.qvel, self.roller_origins, shift, spin)
+            if not running:
+                running = search.settled(search.coarse * tolerance, self.ideal_cage_speed)
+            elif search.settled(tolerance, self.ideal_cage_speed, spin_per_orbit):
                 self.step(int(round(search.relax / self.params.solver.timestep)))
                 return None if self.diverged() else self.data.time
         return None

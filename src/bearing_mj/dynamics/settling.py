@@ -15,17 +15,24 @@ radial positions and the cage's place on its land take milliseconds.
   secant root through the last two probes; it is set by adding the same rigid
   rotation increment to the cage and every roller.
 * The spins are driven through traction coefficients that hardly change with the slip
-  speed at these slips, so the spin balance is weak (slow) and strongly nonlinear; a
-  secant through dynamic probes does not resolve it. Before each probe the spins are
-  therefore set by a root-find on the kernel itself at the frozen state: the common
-  spin at which the spin torques of all rollers sum to zero (:func:`balance_spins`).
-  A warm start whose spins already run (``Simulation.keep_spins``, the coupling loop's
-  later runs) keeps them instead: where the pocket impacts are strong the running mean
-  spin lies off every frozen-state balance, and re-setting it would restart the slow
-  mode from there.
+  speed at these slips, so the spin balance is weak (slow) and strongly nonlinear. The
+  search therefore runs in two phases. While the orbit is far off (its step still moves
+  the slip by more than ``coarse`` times the tolerance) every probe first sets the spins
+  to the common value at which the spin torques of all rollers, evaluated by the kernel
+  at the frozen state, sum to zero (:func:`balance_spins`). That balance is biased by
+  what a frozen state does not hold: the spins' spread around the orbit, which a common
+  value wipes out and which takes an orbit to build up again, and the orbit's own
+  offset (measured: 17-570 rad/s off the running mean spin). So near the root the spins
+  run on (they are never reset again), and each probe corrects their mean by a Newton
+  step on its measured mean spin rate, with the slope of that rate in a common spin
+  shift from the kernel at the frozen state (:func:`spin_rate_slope`). A warm start
+  whose spins already run (``Simulation.keep_spins``, the coupling loop's later runs)
+  starts in that second phase.
 
-Settled when the secant step still ahead moves the cage slip by less than half the
-steady-slip tolerance; the runner then measures its window from that state.
+Settled, in the second phase, when the orbit's secant step still ahead moves the cage
+slip by less than half the steady-slip tolerance and the spin step moves the rolling
+speed of a roller on the outer race by less than the same share of the cage's; the
+runner then measures its window from that state, spins as they run.
 """
 
 from __future__ import annotations
@@ -119,11 +126,27 @@ def balance_spins(sim) -> float | None:
     return float(root)
 
 
-def prepare_spins(sim) -> None:
-    """Before a probe or the window: :func:`balance_spins`, unless ``sim.keep_spins`` (a
-    warm start whose spins already run keeps them)."""
-    if not sim.keep_spins:
-        balance_spins(sim)
+def spin_rate_slope(sim) -> float:
+    """d(mean spin rate)/d(common spin shift) at the frozen present state (1/s): the
+    kernel's spin torques summed over the rollers, over their spin inertias, at the
+    running spins shifted by +-0.1 % of the rolling spin (central difference)."""
+    model, live = sim.model, sim.data
+    scratch = mujoco.MjData(model)
+    state = sim.state.copy()
+    state[L.S_STATS_ON] = 0.0
+    state[L.S_RECORD_ON] = 0.0
+    spins = _ROLLER0 + 2 + 3 * np.arange(len(sim.roller_origins))
+    inertia = float(np.sum(sim.dof_masses[spins]))
+    g = sim.geometry
+    delta = 1e-3 * sim.params.operating.speed * g.inner_raceway_radius / g.roller_radius
+    rates = []
+    with installed_kernel(model, scratch, sim.kernel_params, state):
+        for shift in (delta, -delta):
+            scratch.qpos[:], scratch.qvel[:], scratch.time = live.qpos, live.qvel, live.time
+            scratch.qvel[spins] += shift
+            mujoco.mj_forward(model, scratch)
+            rates.append(float(np.sum(scratch.qfrc_applied[spins])) / inertia)
+    return (rates[0] - rates[1]) / (2.0 * delta)
 
 
 @dataclass(frozen=True)
@@ -155,15 +178,19 @@ class FastSettling:
     first_orbit: float = 0.1
     first_time_constant: float = 0.1
     max_step: float = 0.2
-    max_probes: int = 16
+    max_spin_step: float = 0.02
+    coarse: float = 2.0
+    max_probes: int = 24
     probes: list[Probe] = field(default_factory=list)
     step: float | None = None   # the secant step still ahead of the last probe (rad/s)
     k: float | None = None      # the last damping slope d(rate)/d(speed) (1/s)
+    spin_step: float = 0.0      # the spin Newton step applied after the last probe (rad/s)
 
-    def probe(self, sim) -> Probe | None:
-        """Balance the spins (unless ``sim.keep_spins``), run one probe on ``sim`` (None
-        if it diverged)."""
-        prepare_spins(sim)
+    def probe(self, sim, balance: bool) -> Probe | None:
+        """Run one probe on ``sim``, its spins first set by :func:`balance_spins` if
+        ``balance`` (None if it diverged)."""
+        if balance:
+            balance_spins(sim)
         dt = sim.params.solver.timestep
         sim.step(int(round(self.relax / dt)))
         chunk = max(1, int(round(self.measure / dt / self.samples)))
@@ -213,7 +240,21 @@ class FastSettling:
             self.step = step
         return step
 
-    def settled(self, tolerance: float, ideal_speed: float) -> bool:
+    def next_spin_shift(self, probe: Probe, slope: float) -> float:
+        """The Newton step of the mean spin from ``probe``'s spin rate and the rate's
+        ``slope`` (:func:`spin_rate_slope`), within ``max_spin_step`` of the mean spin;
+        0 where the slope does not damp the spin."""
+        limit = self.max_spin_step * abs(probe.spin)
+        step = -probe.spin_rate / slope if slope < 0.0 else 0.0
+        self.spin_step = max(-limit, min(limit, step))
+        return self.spin_step
+
+    def settled(self, tolerance: float, ideal_speed: float,
+                spin_per_orbit: float | None = None) -> bool:
         """Whether the secant step still ahead moves the cage slip by less than
-        ``tolerance`` / 2."""
-        return self.step is not None and abs(self.step) / ideal_speed < tolerance / 2
+        ``tolerance`` / 2, and (given ``spin_per_orbit``, the spin of rolling per rad/s
+        of orbit, R_o/r) the last spin step the rolling speed by as little."""
+        if self.step is None or abs(self.step) / ideal_speed >= tolerance / 2:
+            return False
+        return (spin_per_orbit is None
+                or abs(self.spin_step) / spin_per_orbit / ideal_speed < tolerance / 2)
