@@ -15,17 +15,11 @@ from bearing_mj.thermal import solve_bearing_temperatures
 pytestmark = pytest.mark.slow
 
 
-#: At 12000 r/min the room-temperature run's cage wanders (orbit "disordered", speed
-#: fluctuation 2.6 %) and its window needs all ten revolutions to give the slip to 0.001:
-#: 0.90 s at 605 r/min of cage speed, so the point takes 1.41 s in three runs (session 7,
-#: 200 um guide-clearance default). The budget is spent on measuring, not on settling or coupling.
-SLOW_CAGE_WINDOW = pytest.mark.xfail(
-    strict=False, reason="12000 r/min: the uncoupled run's ten-revolution window alone is "
-    "0.90 s (cage at 605 r/min, disordered); measured 1.41 s in 3 runs")
-
-
-@pytest.mark.parametrize("speed_rpm, load_N", [
-    (24000.0, 100.0), pytest.param(12000.0, 100.0, marks=SLOW_CAGE_WINDOW)])
+# 12000 r/min was a non-strict xfail in session 7 (1.41 s): the one-phase fast settle
+# started its room-temperature window 0.009 short of the steady slip, and the drifting
+# block means kept the window open for all ten revolutions. With the two-phase settle
+# (session 8, docs/MODEL.md section 7) it closes after three: 0.86 s in three runs.
+@pytest.mark.parametrize("speed_rpm, load_N", [(24000.0, 100.0), (12000.0, 100.0)])
 def test_a_coupled_point_in_four_runs_and_one_simulated_second(default_params, speed_rpm,
                                                                 load_N):
     p = default_params.replace(**{"operating.speed": speed_rpm * math.pi / 30,

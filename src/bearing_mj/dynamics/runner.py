@@ -366,6 +366,8 @@ class Simulation:
             shift_slow_modes(self.data.qpos, self.data.qvel, self.roller_origins, shift, spin)
             if not running:
                 running = search.settled(search.coarse * tolerance, self.ideal_cage_speed)
+                if running:
+                    search.freeze_slope()
             elif search.settled(tolerance, self.ideal_cage_speed, spin_per_orbit):
                 self.step(int(round(search.relax / self.params.solver.timestep)))
                 return None if self.diverged() else self.data.time

@@ -185,6 +185,7 @@ class FastSettling:
     step: float | None = None   # the secant step still ahead of the last probe (rad/s)
     k: float | None = None      # the last damping slope d(rate)/d(speed) (1/s)
     spin_step: float = 0.0      # the spin Newton step applied after the last probe (rad/s)
+    frozen: bool = False        # whether ``k`` is kept (freeze_slope)
 
     def probe(self, sim, balance: bool) -> Probe | None:
         """Run one probe on ``sim``, its spins first set by :func:`balance_spins` if
@@ -219,8 +220,9 @@ class FastSettling:
 
     def slope(self) -> float | None:
         """d(rate)/d(speed) of the last two probes (1/s); a pair that would not damp the
-        orbit (noise) keeps the slope before it; None before any."""
-        if len(self.probes) >= 2:
+        orbit (noise) keeps the slope before it; None before any. Once
+        :meth:`freeze_slope` is called, the slope it kept."""
+        if len(self.probes) >= 2 and not self.frozen:
             a, b = self.probes[-2], self.probes[-1]
             if a.speed != b.speed and (b.rate - a.rate) / (b.speed - a.speed) < 0.0:
                 self.k = (b.rate - a.rate) / (b.speed - a.speed)
@@ -239,6 +241,12 @@ class FastSettling:
             step = max(-limit, min(limit, -last.rate / k))
             self.step = step
         return step
+
+    def freeze_slope(self) -> None:
+        """Keep the present damping slope from here on (the second phase of the search,
+        where a spin step between two probes moves the orbit rate too, so their pair no
+        longer measures the orbit's own slope)."""
+        self.frozen = self.k is not None
 
     def next_spin_shift(self, probe: Probe, slope: float) -> float:
         """The Newton step of the mean spin from ``probe``'s spin rate and the rate's
