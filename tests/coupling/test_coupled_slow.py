@@ -16,7 +16,7 @@ pytestmark = pytest.mark.slow
 
 
 # 12000 r/min was a non-strict xfail in session 7 (1.41 s): the one-phase fast settle
-# started its room-temperature window 0.009 short of the steady slip, and the drifting
+# started its room-temperature window 0.011 short of the steady slip, and the drifting
 # block means kept the window open for all ten revolutions. With the two-phase settle
 # (session 8, docs/MODEL.md section 7) it closes after three: 0.86 s in three runs.
 @pytest.mark.parametrize("speed_rpm, load_N", [(24000.0, 100.0), (12000.0, 100.0)])

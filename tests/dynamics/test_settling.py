@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 from bearing_mj.dynamics import Simulation
-from bearing_mj.dynamics.settling import (orbital_angular_momentum, orbital_inertia,
-                                          shift_slow_modes)
+from bearing_mj.dynamics.settling import (FastSettling, Probe, orbital_angular_momentum,
+                                          orbital_inertia, shift_slow_modes)
 
 CONTINUATION_S = 0.3
 START_SPAN_S = 0.025
@@ -138,7 +138,8 @@ def test_fast_settling_gives_the_slip_of_the_long_plain_settle(default_params, s
 def test_a_warm_start_that_keeps_its_spins_is_settled_without_a_frozen_balance(
         default_params, default_bearing, monkeypatch):
     """keep_spins: the fast search and the window start with the spins the start state
-    had run to (none of them set by balance_spins); without it every probe re-balances."""
+    had run to (none of them set by balance_spins); without it the first phase's probes
+    re-balance them."""
     from bearing_mj.dynamics import settling
     calls = []
 
@@ -150,7 +151,7 @@ def test_a_warm_start_that_keeps_its_spins_is_settled_without_a_frozen_balance(
     monkeypatch.setattr(settling, "balance_spins", counting)   # every first-phase probe calls it
     cold = Simulation(default_params, bearing=default_bearing)
     first = cold.run()
-    assert len(calls) >= 2   # every probe and the window of a cold start
+    assert len(calls) >= 2   # the first-phase probes of a cold start
     calls.clear()
     warm = Simulation(default_params, bearing=default_bearing)
     warm.keep_spins = True
@@ -161,3 +162,29 @@ def test_a_warm_start_that_keeps_its_spins_is_settled_without_a_frozen_balance(
     # the same steady state as the cold start's, to the settling tolerance
     tolerance = default_params.solver.steady_slip_tolerance
     assert abs(result.cage_slip_rate - first.cage_slip_rate) < tolerance
+
+
+def test_the_second_phase_steps_the_mean_spin_by_newton_and_keeps_the_orbit_slope():
+    """The spin step is -rate/slope within max_spin_step of the mean spin; a slope that
+    does not damp the spin gives no step and cannot settle; after freeze_slope a new
+    pair of probes leaves the orbit's damping slope as it was."""
+    search = FastSettling()
+    search.probes += [Probe(speed=100.0, rate=-50.0, spin=-2000.0, spin_rate=0.0),
+                      Probe(speed=95.0, rate=0.0, spin=-2000.0, spin_rate=0.0)]
+    assert search.slope() == pytest.approx(-10.0)
+    search.freeze_slope()
+    search.probes.append(Probe(speed=94.0, rate=-30.0, spin=-2000.0, spin_rate=0.0))
+    assert search.slope() == pytest.approx(-10.0)   # the pair (95, 0), (94, -30) is not used
+    probe = Probe(speed=94.0, rate=0.0, spin=-2000.0, spin_rate=150.0)
+    assert search.next_spin_shift(probe, slope=-15.0) == pytest.approx(10.0)
+    big = Probe(speed=94.0, rate=0.0, spin=-2000.0, spin_rate=1e6)
+    assert search.next_spin_shift(big, slope=-15.0) == pytest.approx(40.0)   # 2 % of 2000
+    ideal, tolerance, spin_per_orbit = 1000.0, 0.005, 12.0
+    search.step = 0.1   # the orbit: settled
+    search.next_spin_shift(probe, slope=-15.0)   # 10 rad/s of spin: 0.83 rad/s of orbit
+    assert search.settled(tolerance, ideal)
+    assert search.settled(tolerance, ideal, spin_per_orbit)   # 0.00083 < 0.0025
+    search.next_spin_shift(Probe(94.0, 0.0, -2000.0, 600.0), slope=-15.0)   # 40 rad/s
+    assert not search.settled(tolerance, ideal, spin_per_orbit)   # 0.0033 > 0.0025
+    assert search.next_spin_shift(probe, slope=0.5) == 0.0
+    assert not search.settled(tolerance, ideal, spin_per_orbit)   # no damping: no settling

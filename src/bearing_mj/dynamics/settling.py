@@ -17,7 +17,7 @@ radial positions and the cage's place on its land take milliseconds.
 * The spins are driven through traction coefficients that hardly change with the slip
   speed at these slips, so the spin balance is weak (slow) and strongly nonlinear. The
   search therefore runs in two phases. While the orbit is far off (its step still moves
-  the slip by more than ``coarse`` times the tolerance) every probe first sets the spins
+  the slip by more than the tolerance) every probe first sets the spins
   to the common value at which the spin torques of all rollers, evaluated by the kernel
   at the frozen state, sum to zero (:func:`balance_spins`). That balance is biased by
   what a frozen state does not hold: the spins' spread around the orbit, which a common
@@ -25,9 +25,13 @@ radial positions and the cage's place on its land take milliseconds.
   offset (measured: 17-570 rad/s off the running mean spin). So near the root the spins
   run on (they are never reset again), and each probe corrects their mean by a Newton
   step on its measured mean spin rate, with the slope of that rate in a common spin
-  shift from the kernel at the frozen state (:func:`spin_rate_slope`). A warm start
-  whose spins already run (``Simulation.keep_spins``, the coupling loop's later runs)
-  starts in that second phase.
+  shift from the kernel at the frozen state (:func:`spin_rate_slope`). The orbit's
+  damping slope is kept from the first phase (:meth:`FastSettling.freeze_slope`): a
+  spin step between two probes moves the orbit rate as well. A warm start whose spins
+  already run (``Simulation.keep_spins``, the coupling loop's later runs) starts in that
+  second phase with spin steps from its first probe and takes its slope from its own
+  pairs: near its steady state the spin steps are small (keeping its first pair's slope
+  instead was measured worse, docs/MODEL.md section 7).
 
 Settled, in the second phase, when the orbit's secant step still ahead moves the cage
 slip by less than half the steady-slip tolerance and the spin step moves the rolling
@@ -168,8 +172,10 @@ class FastSettling:
     the slope samples in ``measure``; the first step takes the orbit to relax in
     ``first_time_constant`` (s; measured 0.08-0.1 s at the paper's points) but moves it
     by at most ``first_orbit``, any step by at most ``max_step`` (fractions of the ideal
-    cage speed); ``max_probes`` bounds the search (the runner falls back to plain
-    settling after it).
+    cage speed); a spin step moves the mean spin by at most ``max_spin_step`` of it; the
+    first phase ends when the orbit step moves the slip by less than ``coarse`` times
+    the final criterion (half the tolerance); ``max_probes`` bounds the search (the
+    runner falls back to plain settling after it).
     """
 
     relax: float = 0.0015
@@ -184,7 +190,8 @@ class FastSettling:
     probes: list[Probe] = field(default_factory=list)
     step: float | None = None   # the secant step still ahead of the last probe (rad/s)
     k: float | None = None      # the last damping slope d(rate)/d(speed) (1/s)
-    spin_step: float = 0.0      # the spin Newton step applied after the last probe (rad/s)
+    spin_step: float | None = None  # the spin Newton step after the last probe (rad/s;
+    #                                 None: none, or the slope did not damp the spin)
     frozen: bool = False        # whether ``k`` is kept (freeze_slope)
 
     def probe(self, sim, balance: bool) -> Probe | None:
@@ -243,18 +250,20 @@ class FastSettling:
         return step
 
     def freeze_slope(self) -> None:
-        """Keep the present damping slope from here on (the second phase of the search,
-        where a spin step between two probes moves the orbit rate too, so their pair no
+        """Keep the present damping slope from here on (at the end of the first phase:
+        a spin step between two probes moves the orbit rate too, so their pair no
         longer measures the orbit's own slope)."""
-        self.frozen = self.k is not None
+        self.frozen = True
 
     def next_spin_shift(self, probe: Probe, slope: float) -> float:
         """The Newton step of the mean spin from ``probe``'s spin rate and the rate's
         ``slope`` (:func:`spin_rate_slope`), within ``max_spin_step`` of the mean spin;
         0 where the slope does not damp the spin."""
+        if slope >= 0.0:
+            self.spin_step = None
+            return 0.0
         limit = self.max_spin_step * abs(probe.spin)
-        step = -probe.spin_rate / slope if slope < 0.0 else 0.0
-        self.spin_step = max(-limit, min(limit, step))
+        self.spin_step = max(-limit, min(limit, -probe.spin_rate / slope))
         return self.spin_step
 
     def settled(self, tolerance: float, ideal_speed: float,
@@ -264,5 +273,6 @@ class FastSettling:
         of orbit, R_o/r) the last spin step the rolling speed by as little."""
         if self.step is None or abs(self.step) / ideal_speed >= tolerance / 2:
             return False
-        return (spin_per_orbit is None
-                or abs(self.spin_step) / spin_per_orbit / ideal_speed < tolerance / 2)
+        return spin_per_orbit is None or (
+            self.spin_step is not None
+            and abs(self.spin_step) / spin_per_orbit / ideal_speed < tolerance / 2)
