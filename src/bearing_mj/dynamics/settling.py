@@ -96,6 +96,27 @@ def shift_slow_modes(qpos: np.ndarray, qvel: np.ndarray, origins: np.ndarray,
     qvel[j + 2] += spin
 
 
+def _spin_torque_at_frozen_state(sim):
+    """(torque(spins), spin DOF indices, kernel context): ``torque`` evaluates the kernel
+    on a copy of the present state with every roller's spin set to ``spins`` (a number or
+    one per roller) and returns the summed spin torque (N m); use it inside the context,
+    which installs the kernel on the copy with statistics and recording off."""
+    model, live = sim.model, sim.data
+    scratch = mujoco.MjData(model)
+    scratch.qpos[:], scratch.qvel[:], scratch.time = live.qpos, live.qvel, live.time
+    state = sim.state.copy()
+    state[L.S_STATS_ON] = 0.0
+    state[L.S_RECORD_ON] = 0.0
+    spins = _ROLLER0 + 2 + 3 * np.arange(len(sim.roller_origins))
+
+    def torque(values) -> float:
+        scratch.qvel[spins] = values
+        mujoco.mj_forward(model, scratch)
+        return float(np.sum(scratch.qfrc_applied[spins]))
+
+    return torque, spins, installed_kernel(model, scratch, sim.kernel_params, state)
+
+
 def balance_spins(sim) -> float | None:
     """Set every roller's spin to the common value at which the spin torques of all
     rollers, evaluated by the kernel on a copy of the present state (positions and all
@@ -105,28 +126,16 @@ def balance_spins(sim) -> float | None:
     of one roller's: the spin a roller keeps on average, which its inertia will not let
     it change within one orbit.
     """
-    model, live = sim.model, sim.data
-    scratch = mujoco.MjData(model)
-    scratch.qpos[:], scratch.qvel[:], scratch.time = live.qpos, live.qvel, live.time
-    state = sim.state.copy()
-    state[L.S_STATS_ON] = 0.0
-    state[L.S_RECORD_ON] = 0.0
-    spins = _ROLLER0 + 2 + 3 * np.arange(len(sim.roller_origins))
-
-    def torque(spin: float) -> float:
-        scratch.qvel[spins] = spin
-        mujoco.mj_forward(model, scratch)
-        return float(np.sum(scratch.qfrc_applied[spins]))
-
+    torque, spins, frozen = _spin_torque_at_frozen_state(sim)
     g = sim.geometry
     rolling = sim.params.operating.speed * g.inner_raceway_radius / g.roller_radius
     lo, hi = -1.5 * rolling - 1.0, 1.5 * rolling + 1.0
-    with installed_kernel(model, scratch, sim.kernel_params, state):
+    with frozen:
         t_lo, t_hi = torque(lo), torque(hi)
         if not (np.isfinite(t_lo) and np.isfinite(t_hi)) or t_lo * t_hi > 0.0:
             return None
         root = brentq(torque, lo, hi, xtol=1e-6 * rolling, maxiter=100)
-    live.qvel[spins] = root
+    sim.data.qvel[spins] = root
     return float(root)
 
 
@@ -134,22 +143,13 @@ def spin_rate_slope(sim) -> float:
     """d(mean spin rate)/d(common spin shift) at the frozen present state (1/s): the
     kernel's spin torques summed over the rollers, over their spin inertias, at the
     running spins shifted by +-0.1 % of the rolling spin (central difference)."""
-    model, live = sim.model, sim.data
-    scratch = mujoco.MjData(model)
-    state = sim.state.copy()
-    state[L.S_STATS_ON] = 0.0
-    state[L.S_RECORD_ON] = 0.0
-    spins = _ROLLER0 + 2 + 3 * np.arange(len(sim.roller_origins))
+    torque, spins, frozen = _spin_torque_at_frozen_state(sim)
+    running = sim.data.qvel[spins].copy()
     inertia = float(np.sum(sim.dof_masses[spins]))
     g = sim.geometry
     delta = 1e-3 * sim.params.operating.speed * g.inner_raceway_radius / g.roller_radius
-    rates = []
-    with installed_kernel(model, scratch, sim.kernel_params, state):
-        for shift in (delta, -delta):
-            scratch.qpos[:], scratch.qvel[:], scratch.time = live.qpos, live.qvel, live.time
-            scratch.qvel[spins] += shift
-            mujoco.mj_forward(model, scratch)
-            rates.append(float(np.sum(scratch.qfrc_applied[spins])) / inertia)
+    with frozen:
+        rates = [torque(running + shift) / inertia for shift in (delta, -delta)]
     return (rates[0] - rates[1]) / (2.0 * delta)
 
 
