@@ -117,6 +117,13 @@ def _spin_torque_at_frozen_state(sim):
     return torque, spins, installed_kernel(model, scratch, sim.kernel_params, state)
 
 
+def _rolling_spin(sim) -> float:
+    """Magnitude of a roller's spin in rolling on the inner race, omega_i R_i / r (rad/s):
+    the scale of the spin searches."""
+    g = sim.geometry
+    return sim.params.operating.speed * g.inner_raceway_radius / g.roller_radius
+
+
 def balance_spins(sim) -> float | None:
     """Set every roller's spin to the common value at which the spin torques of all
     rollers, evaluated by the kernel on a copy of the present state (positions and all
@@ -127,8 +134,7 @@ def balance_spins(sim) -> float | None:
     it change within one orbit.
     """
     torque, spins, frozen = _spin_torque_at_frozen_state(sim)
-    g = sim.geometry
-    rolling = sim.params.operating.speed * g.inner_raceway_radius / g.roller_radius
+    rolling = _rolling_spin(sim)
     lo, hi = -1.5 * rolling - 1.0, 1.5 * rolling + 1.0
     with frozen:
         t_lo, t_hi = torque(lo), torque(hi)
@@ -146,8 +152,7 @@ def spin_rate_slope(sim) -> float:
     torque, spins, frozen = _spin_torque_at_frozen_state(sim)
     running = sim.data.qvel[spins].copy()
     inertia = float(np.sum(sim.dof_masses[spins]))
-    g = sim.geometry
-    delta = 1e-3 * sim.params.operating.speed * g.inner_raceway_radius / g.roller_radius
+    delta = 1e-3 * _rolling_spin(sim)
     with frozen:
         rates = [torque(running + shift) / inertia for shift in (delta, -delta)]
     return (rates[0] - rates[1]) / (2.0 * delta)
