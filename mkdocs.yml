@@ -73,6 +73,7 @@ nav:
       - Cage land: reference/cage_land.md
       - Drag: reference/drag.md
       - Pocket walls: reference/pocket_walls.md
+      - Roller slices: reference/roller_slices.md
       - Step kernel: reference/kernel.md
       - Kernel arrays: reference/kernel_layout.md
       - Quasi-static analyses: reference/quasistatic.md
@@ -95,6 +96,7 @@ nav:
       - Sensitivity at 900 N: validation/sensitivity_900N.md
       - Uncertainty: validation/uncertainty.md
       - Time-step convergence: validation/timestep_convergence.md
+      - Slices per roller: validation/slice_convergence.md
   - Performance: performance.md
   - Developer guide: developer.md
   - Changelog: changelog.md

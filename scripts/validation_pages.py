@@ -301,6 +301,16 @@ def figures(name: str) -> str:
                      for p in sorted(folder.glob("*.png")))
 
 
+def converged_from(rows: list[Row], key: str, columns: tuple[str, ...], bound: float):
+    """The smallest ``key`` from which on every row keeps its ``columns`` within
+    +-``bound`` (blank cells aside); None if none does."""
+    for value in sorted({r[key] for r in rows}):
+        if all(abs(r[c]) < bound for r in rows if r[key] >= value for c in columns
+               if r[c] is not None):
+            return value
+    return None
+
+
 def record_header(study: Study) -> str:
     """The block every study page opens with: the commit, the machine, the commands."""
     r = study.record
@@ -344,7 +354,8 @@ def environment() -> jinja2.Environment:
             palmgren_viscous_moment_Nm)}
     env.globals.update(quantities, study=Study, record_header=record_header,
                        sensitivity=sensitivity, paper_against_bands=paper_against_bands,
-                       demo_text=demo_text, demo_result=demo_result, max=max, min=min,
+                       demo_text=demo_text, demo_result=demo_result, converged_from=converged_from,
+                       max=max, min=min,
                        sum=sum, abs=abs, round=round)
     env.filters.update(quantities)   # also for map("peak_force", "uncoupled_")
     env.tests["containing"] = lambda text, part: part in text

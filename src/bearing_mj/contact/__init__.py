@@ -17,6 +17,7 @@ line_contact_solve       the contact-regime load's safeguarded Halley solve
 line_contact_memo        the law with a memo per contact (the kernel's entry points)
 line_contact_layout      the law's parameter array: its fields (LAW_*) and codes
 line_contact_parameters  what a law is given (LineContactSpec) and its array's builder
+roller_slices            a roller's race contact in slices along its length (spatial model)
 starvation               the starved rigid cylinder: load, shear and squeeze from the inlet meniscus
 cage_land                cage on its guide land (Ocvirk short bearing, penalty, shear torque)
 drag                     oil-air drag, churning, windage

@@ -1,0 +1,192 @@
+"""A roller's line contact cut into slices along its length: the spatial model's
+roller-race law (docs/reference/roller_slices.md).
+
+Slice k of n sits at x_k from the roller's middle (the centres of n equal widths l/n,
+:func:`slice_centres`) and carries the planar model's lubricated line-contact law
+(:mod:`.line_contact`) over its own width: the law's spec with length l/n and Palmgren
+stiffness K/n (:func:`slice_spec`). Every term of that law is of degree one in (l, K, Q)
+together: the films' loads and the squeeze, shear and rolling coefficients grow with l,
+while the film thickness and the Hertz half width depend on Q/l alone. So n slices at one
+gap and one speed carry exactly the whole roller's law (tests/contact/test_roller_slices.py,
+to round-off). Palmgren's stiffness of a length is not additive (K ~ l^(8/9): n slices of
+K(l/n) each would be n^(1/9) stiffer than the roller), which is why every slice takes the
+whole roller's K over n, as ISO/TS 16281:2008 shares c_l over its laminae.
+
+The gap of slice k is h_k = h_0 + x_k tan(theta) + P(x_k) (:func:`slice_gaps`): h_0 the
+gap at the roller's middle, theta the tilt of the roller's axis against the raceway's
+generatrix in the plane of the contact normal (positive: the gap opens towards +x), P the
+roller's crown drop at x_k (Johns & Gohar 1981, Fujiwara & Kawase 2007;
+:func:`bearing_mj.rating.profile.crown_drop`). The raceway is straight: the crown is the
+roller's, so P counts once per contact.
+
+A slice slides in two directions: along the rolling direction by du = u_r - u_w, and
+along the roller's axis by the axial slide s_a (a skewed roller's). The traction is
+isotropic (Harris & Kotzalas 2007, *Advanced Concepts of Bearing Technology*, ch. 5, take
+the traction along the sliding velocity in a skewed roller's contact): the law is
+evaluated at the slide's magnitude s = sqrt(du^2 + s_a^2) with the same entrainment sum
+u_r + u_w, and its tangential force is shared along du / s and s_a / s. Without an axial
+slide the slice's law is the planar law itself, bit for bit.
+
+Symbols (SI)
+
+=========  ==========================================================  ==========
+symbol     meaning                                                     unit
+=========  ==========================================================  ==========
+l          effective roller length                                      m
+n          slices per roller                                            -
+x_k        centre of slice k from the roller's middle                   m
+h_0        gap at the roller's middle, along the contact normal         m
+theta      tilt of the roller's axis against the raceway                rad
+P(x)       the roller's crown drop                                       m
+s_a        axial slide of the roller's surface on the raceway           m/s
+=========  ==========================================================  ==========
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+
+import numpy as np
+from numba import njit
+
+from ..offsets import field_offsets
+from .line_contact import line_contact
+from .line_contact_parameters import LineContactSpec
+
+# ---- one slice's results, a row of the ``forces`` array (offsets generated) -----------
+SLICE_FORCE_FIELDS = (
+    ("normal", 1),        # normal force F >= 0, pushing roller and raceway apart (N)
+    ("rolling", 1),       # tangential force on the roller along the rolling tangent (N)
+    ("axial", 1),         # tangential force on the roller along its axis (N)
+    ("power", 1),         # dissipated power of friction and damping (W)
+)
+_SF, SLICE_FORCE_SIZE = field_offsets(SLICE_FORCE_FIELDS)
+SF_NORMAL = _SF["normal"]
+SF_ROLLING = _SF["rolling"]
+SF_AXIAL = _SF["axial"]
+SF_POWER = _SF["power"]
+
+
+def slice_centres(length: float, slices: int) -> np.ndarray:
+    """Centres x_k of ``slices`` equal widths along the roller, from its middle.
+
+    Parameters
+    ----------
+    length : float
+        Effective roller length l (m).
+    slices : int
+        Number of slices n (at least 1).
+
+    Returns
+    -------
+    numpy.ndarray
+        x_k (m), shape (n,), ascending, symmetric about 0.
+
+    Raises
+    ------
+    ValueError
+        Fewer than one slice.
+    """
+    if slices < 1:
+        raise ValueError(f"slices={slices}: must be at least 1")
+    return (np.arange(slices) + 0.5) * (length / slices) - 0.5 * length
+
+
+def slice_spec(spec: LineContactSpec, slices: int) -> LineContactSpec:
+    """One slice's law: the whole roller's spec over a width l/n with stiffness K/n.
+
+    Parameters
+    ----------
+    spec : LineContactSpec
+        The whole roller's contact (its length l and Palmgren stiffness K).
+    slices : int
+        Number of slices n (at least 1).
+
+    Returns
+    -------
+    LineContactSpec
+        The same law with length l/n and stiffness K/n.
+
+    Raises
+    ------
+    ValueError
+        Fewer than one slice.
+    """
+    if slices < 1:
+        raise ValueError(f"slices={slices}: must be at least 1")
+    return replace(spec, length=spec.length / slices, stiffness=spec.stiffness / slices)
+
+
+@njit(cache=True)
+def slice_gaps(middle_gap, tilt, centres, drops, gaps):
+    """The gap of every slice, h_k = h_0 + x_k tan(theta) + P(x_k), into ``gaps``.
+
+    Parameters
+    ----------
+    middle_gap : float
+        h_0, the gap at the roller's middle (m), positive = open.
+    tilt : float
+        theta, the roller axis's tilt against the raceway in the plane of the normal
+        (rad), positive: the gap opens towards +x.
+    centres : numpy.ndarray
+        x_k (m), :func:`slice_centres`.
+    drops : numpy.ndarray
+        P(x_k), the crown's drop at each centre (m).
+    gaps : numpy.ndarray
+        Output, h_k (m), written in place.
+    """
+    slope = math.tan(tilt)
+    for k in range(centres.shape[0]):
+        gaps[k] = middle_gap + centres[k] * slope + drops[k]
+
+
+@njit(cache=True)
+def sliced_contact(gaps, gap_rates, u_roller, u_counter, axial_slide, law, forces):
+    """Every slice's lubricated line contact, sliding along the rolling direction and the axis.
+
+    Rows of ``forces`` as :data:`SLICE_FORCE_FIELDS`.
+
+    Parameters
+    ----------
+    gaps, gap_rates : numpy.ndarray
+        Each slice's gap h_k (m) and its rate (m/s).
+    u_roller, u_counter : float
+        The roller's and the raceway's surface speeds along the rolling tangent, relative
+        to the conjunction (m/s), the same at every slice.
+    axial_slide : float
+        s_a, the roller surface's speed along its axis relative to the raceway's (m/s).
+    law : numpy.ndarray
+        One slice's law (:func:`slice_spec` through ``line_contact_parameters``; its
+        entries in their layout's units).
+    forces : numpy.ndarray
+        Output, shape (n, SLICE_FORCE_SIZE), written in place (N, the power W: its
+        columns' units).
+
+    Returns
+    -------
+    numpy.ndarray
+        The sums over the slices, laid out as one row of ``forces`` (N, N, N, W); the
+        moments about the roller's middle are ``centres @ forces`` (N m).
+    """
+    du = u_roller - u_counter
+    slide = math.sqrt(du * du + axial_slide * axial_slide)
+    mean = 0.5 * (u_roller + u_counter)
+    totals = np.zeros(SLICE_FORCE_SIZE)
+    for k in range(gaps.shape[0]):
+        if axial_slide == 0.0:
+            fn, ft, power, _ = line_contact(gaps[k], gap_rates[k], u_roller, u_counter, law)
+            rolling, axial = ft, 0.0
+        else:
+            fn, ft, power, _ = line_contact(gaps[k], gap_rates[k], mean + 0.5 * slide,
+                                               mean - 0.5 * slide, law)
+            rolling, axial = ft * du / slide, ft * axial_slide / slide
+        forces[k, SF_NORMAL] = fn
+        forces[k, SF_ROLLING] = rolling
+        forces[k, SF_AXIAL] = axial
+        forces[k, SF_POWER] = power
+        totals[SF_NORMAL] += fn
+        totals[SF_ROLLING] += rolling
+        totals[SF_AXIAL] += axial
+        totals[SF_POWER] += power
+    return totals
