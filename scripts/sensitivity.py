@@ -2,8 +2,11 @@
 
     .venv/bin/python scripts/sensitivity.py [--load-n 100]
 
-The default bearing at 24000 r/min is settled once; every variation then starts from
-that settled state and is settled again and measured. Every run is on its fits and
+The default bearing at 24000 r/min is settled once; the default set itself is then
+restarted from that settled state, settled again and measured, and so is every
+variation: each change is measured against the restarted default, which shares its
+start, so that what the first settle left unsettled (the baseline row's own change)
+is not read as the variation's effect. Every run is on its fits and
 spinning at 25 C (as `bearing-mj simulate`), so a clearance is the cold one. Stores the
 results in docs/figures/sensitivity_100N/ (the load in the name: results.csv and the
 study record run.toml) and renders docs/validation/sensitivity_100N.md from them
@@ -28,6 +31,8 @@ ROOT = Path(__file__).resolve().parents[1]
 COLUMNS = ("parameter", "value", "status", "cage_slip_rate", "cage_slip_stderr", "slip_change",
            "peak_wall_force_N", "collisions", "drive_power_W", "validity")
 
+#: The reference row: the default set restarted from the baseline's settled state.
+RESTARTED = "the default set, restarted from the baseline's settled state"
 #: (label, dotted SI path, values in SI, values as printed)
 VARIATIONS = [
     ("supply leakage fraction (starved films)", "lubricant.supply_leakage_fraction",
@@ -73,13 +78,13 @@ def measure(params, start=None):
 def store(folder: Path, rows: list, load_n: float, wall_time_s: float) -> None:
     """The results table and the study record of the run, in ``folder``."""
     folder.mkdir(parents=True, exist_ok=True)
-    s0 = rows[0][2].cage_slip_rate
+    s0 = rows[1][2].cage_slip_rate   # the restarted default: every row's reference
     with (folder / "results.csv").open("w", newline="", encoding="utf-8") as f:
         writer = csv.writer(f)
         writer.writerow(COLUMNS)
-        for label, text, r, peak, collisions in rows:
+        for i, (label, text, r, peak, collisions) in enumerate(rows):
             writer.writerow([label, text, r.status, r.cage_slip_rate, r.cage_slip_stderr,
-                             r.cage_slip_rate - s0 if text else "", peak, collisions,
+                             r.cage_slip_rate - s0 if i != 1 else "", peak, collisions,
                              r.drive_power_W, r.validity])
     write_record(folder, new_record(
         f"one parameter at a time at 24000 r/min, {load_n:g} N",
@@ -98,6 +103,9 @@ def main() -> int:
     print(f"baseline: slip {result.cage_slip_rate:.4f}, peak {peak:.2f} N ({wall:.0f} s)",
           flush=True)
     rows = [("baseline (the default set)", "", result, peak, collisions)]
+    r, pk, c, w, _ = measure(base, start)
+    rows.append((RESTARTED, "", r, pk, c))
+    print(f"{RESTARTED}: slip {r.cage_slip_rate:.4f}, peak {pk:.2f} N ({w:.0f} s)", flush=True)
     for label, path, values, printed in VARIATIONS:
         for value, text in zip(values, printed):
             r, pk, c, w, _ = measure(base.replace(**{path: value}), start)
