@@ -69,7 +69,8 @@ def contact(p, spec, speed, middle_gap, tilt, slices):
     gaps = np.zeros(slices)
     slice_gaps(middle_gap, tilt, x, crown(p, x), gaps)
     forces = np.zeros((slices, SLICE_FORCE_SIZE))
-    totals = sliced_contact(gaps, np.zeros(slices), speed, speed * (1.0 - SLIDE_SHARE), 0.0,
+    totals = sliced_contact(gaps, np.zeros(slices), np.full(slices, speed),
+                            np.full(slices, speed * (1.0 - SLIDE_SHARE)), np.zeros(slices),
                             line_contact_parameters(slice_spec(spec, slices)), forces)
     return (totals[SF_NORMAL], float(x @ forces[:, SF_NORMAL]), totals[SF_ROLLING],
             totals[SF_POWER])

@@ -13,7 +13,8 @@ from contact_laws import RACEWAY
 from bearing_mj.contact import (FRICTION_LIMITING_SHEAR, line_contact, line_contact_parameters,
                                 line_contact_state)
 from bearing_mj.contact.line_contact_layout import LAW_STIFFNESS, ROLLING_EHL
-from bearing_mj.contact.roller_slices import (SF_AXIAL, SF_NORMAL, SF_POWER, SF_ROLLING,
+from bearing_mj.contact.roller_slices import (SF_AXIAL, SF_NORMAL, SF_POWER, SF_RESISTANCE,
+                                              SF_ROLLING,
                                               SLICE_FORCE_SIZE, slice_centres, slice_gaps,
                                               slice_spec, sliced_contact)
 from bearing_mj.rating import crown_drop, lamina_loads, lamina_positions
@@ -37,8 +38,9 @@ SPEEDS = ((20.0, 19.0), (20.0, 20.0), (5.0, -3.0), (0.0, 0.0))
 def _sliced(spec, slices, gap, gap_rate, u_r, u_w, axial_slide=0.0):
     law = line_contact_parameters(slice_spec(spec, slices))
     forces = np.zeros((slices, SLICE_FORCE_SIZE))
-    totals = sliced_contact(np.full(slices, gap), np.full(slices, gap_rate), u_r, u_w,
-                            axial_slide, law, forces)
+    totals = sliced_contact(np.full(slices, gap), np.full(slices, gap_rate),
+                            np.full(slices, u_r), np.full(slices, u_w),
+                            np.full(slices, axial_slide), law, forces)
     return totals, forces
 
 
@@ -52,11 +54,14 @@ def test_slices_at_one_gap_carry_the_whole_rollers_law(name, slices):
     for gap in GAPS:
         for u_r, u_w in SPEEDS:
             for rate in (0.0, -1e-3, 2e-3):
-                fn, ft, power, _ = line_contact(gap, rate, u_r, u_w, whole)
+                fn, ft, power, *_, resistance = line_contact_state(gap, rate, u_r, u_w,
+                                                                   whole)
                 totals, _ = _sliced(spec, slices, gap, rate, u_r, u_w)
                 scale = max(abs(fn), abs(ft), 1e-300)
                 assert abs(totals[SF_NORMAL] - fn) <= 1e-12 * scale, (gap, u_r, u_w, rate)
                 assert abs(totals[SF_ROLLING] - ft) <= 1e-12 * scale, (gap, u_r, u_w, rate)
+                assert abs(totals[SF_RESISTANCE] - resistance) <= 1e-12 * max(
+                    abs(resistance), 1e-300), (gap, u_r, u_w, rate)
                 assert abs(totals[SF_POWER] - power) <= 1e-12 * max(abs(power), 1e-300)
 
 
@@ -130,7 +135,8 @@ def test_dry_slices_of_a_tilted_crowned_roller_carry_iso_16281s_lamina_loads():
     slice_gaps(middle, tilt, x, 2.0 * crown, gaps)
     law = line_contact_parameters(slice_spec(spec, laminae))
     forces = np.zeros((laminae, SLICE_FORCE_SIZE))
-    sliced_contact(gaps, np.zeros(laminae), 0.0, 0.0, 0.0, law, forces)
+    rest = np.zeros(laminae)
+    sliced_contact(gaps, rest, rest, rest, rest, law, forces)
     q = iso.loads[most]
     assert q.sum() > 100.0 and q[x > 0].sum() > 1.5 * q[x < 0].sum()   # one end more
     # the law's contact regime is Palmgren's of the approach plus the film it keeps at
@@ -144,7 +150,7 @@ def test_dry_slices_of_a_tilted_crowned_roller_carry_iso_16281s_lamina_loads():
     # what is left is one load per slice: Martin's film load 2.44 eta R (l/n) u_0 / h_f
     # at the law's floors on the entrainment (1 mm/s) and the film (1 nm), the law's rest
     extra = forces[loaded, SF_NORMAL] - k * (approach + film[loaded]) ** (10 / 9)
-    rest = 2.44 * spec.viscosity * spec.radius * spec.length / laminae * 1e-3 / 1e-9
-    assert extra == pytest.approx(rest, rel=0.05)
+    at_rest = 2.44 * spec.viscosity * spec.radius * spec.length / laminae * 1e-3 / 1e-9
+    assert extra == pytest.approx(at_rest, rel=0.05)
     assert forces[~loaded, SF_NORMAL].max() < 0.02 * q.max()    # open: the film's only
     assert x @ forces[:, SF_NORMAL] == pytest.approx(x @ q, rel=0.05)

@@ -25,7 +25,9 @@ isotropic (Harris & Kotzalas 2007, *Advanced Concepts of Bearing Technology*, ch
 the traction along the sliding velocity in a skewed roller's contact): the law is
 evaluated at the slide's magnitude s = sqrt(du^2 + s_a^2) with the same entrainment sum
 u_r + u_w, and its tangential force is shared along du / s and s_a / s. Without an axial
-slide the slice's law is the planar law itself, bit for bit.
+slide the slice's law is the planar law itself, bit for bit. The films' rolling force F_R
+is the planar law's, along the rolling direction (the caller places it as the planar
+kernel does).
 
 Symbols (SI)
 
@@ -51,7 +53,7 @@ import numpy as np
 from numba import njit
 
 from ..offsets import field_offsets
-from .line_contact import line_contact
+from .line_contact import line_contact_state
 from .line_contact_parameters import LineContactSpec
 
 # ---- one slice's results, a row of the ``forces`` array (offsets generated) -----------
@@ -59,12 +61,14 @@ SLICE_FORCE_FIELDS = (
     ("normal", 1),        # normal force F >= 0, pushing roller and raceway apart (N)
     ("rolling", 1),       # tangential force on the roller along the rolling tangent (N)
     ("axial", 1),         # tangential force on the roller along its axis (N)
+    ("resistance", 1),    # the films' rolling force F_R, signed as the planar law's (N)
     ("power", 1),         # dissipated power of friction and damping (W)
 )
 _SF, SLICE_FORCE_SIZE = field_offsets(SLICE_FORCE_FIELDS)
 SF_NORMAL = _SF["normal"]
 SF_ROLLING = _SF["rolling"]
 SF_AXIAL = _SF["axial"]
+SF_RESISTANCE = _SF["resistance"]
 SF_POWER = _SF["power"]
 
 
@@ -141,9 +145,44 @@ def slice_gaps(middle_gap, tilt, centres, drops, gaps):
         gaps[k] = middle_gap + centres[k] * slope + drops[k]
 
 
+@njit(cache=True, inline="always")
+def slice_contact(gap, gap_rate, u_roller, u_counter, axial_slide, law):
+    """One slice's lubricated line contact, sliding along the rolling direction and the axis.
+
+    Parameters
+    ----------
+    gap, gap_rate : float
+        The slice's gap h_k (m) and its rate (m/s).
+    u_roller, u_counter : float
+        The roller's and the raceway's surface speeds along the rolling tangent, relative
+        to the conjunction (m/s).
+    axial_slide : float
+        s_a, the roller surface's speed along its axis relative to the raceway's (m/s).
+    law : numpy.ndarray
+        One slice's law (:func:`slice_spec` through ``line_contact_parameters``; its
+        entries in their layout's units).
+
+    Returns
+    -------
+    tuple of float
+        The normal force (N), the tangential force on the roller along the rolling
+        tangent and along its axis (N), the films' rolling force F_R (N, signed as the
+        planar law's) and the dissipated power of friction and damping (W).
+    """
+    if axial_slide == 0.0:
+        state = line_contact_state(gap, gap_rate, u_roller, u_counter, law)
+        return state[0], state[1], 0.0, state[8], state[2]
+    du = u_roller - u_counter
+    slide = math.sqrt(du * du + axial_slide * axial_slide)
+    mean = 0.5 * (u_roller + u_counter)
+    state = line_contact_state(gap, gap_rate, mean + 0.5 * slide, mean - 0.5 * slide, law)
+    return (state[0], state[1] * du / slide, state[1] * axial_slide / slide, state[8],
+            state[2])
+
+
 @njit(cache=True)
 def sliced_contact(gaps, gap_rates, u_roller, u_counter, axial_slide, law, forces):
-    """Every slice's lubricated line contact, sliding along the rolling direction and the axis.
+    """Every slice's lubricated line contact (:func:`slice_contact`) into ``forces``.
 
     Rows of ``forces`` as :data:`SLICE_FORCE_FIELDS`.
 
@@ -151,11 +190,11 @@ def sliced_contact(gaps, gap_rates, u_roller, u_counter, axial_slide, law, force
     ----------
     gaps, gap_rates : numpy.ndarray
         Each slice's gap h_k (m) and its rate (m/s).
-    u_roller, u_counter : float
-        The roller's and the raceway's surface speeds along the rolling tangent, relative
-        to the conjunction (m/s), the same at every slice.
-    axial_slide : float
-        s_a, the roller surface's speed along its axis relative to the raceway's (m/s).
+    u_roller, u_counter : numpy.ndarray
+        Each slice's roller and raceway surface speeds along the rolling tangent, relative
+        to the conjunction (m/s).
+    axial_slide : numpy.ndarray
+        Each slice's s_a (m/s).
     law : numpy.ndarray
         One slice's law (:func:`slice_spec` through ``line_contact_parameters``; its
         entries in their layout's units).
@@ -166,27 +205,18 @@ def sliced_contact(gaps, gap_rates, u_roller, u_counter, axial_slide, law, force
     Returns
     -------
     numpy.ndarray
-        The sums over the slices, laid out as one row of ``forces`` (N, N, N, W); the
+        The sums over the slices, laid out as one row of ``forces`` (N, N, N, N, W); the
         moments about the roller's middle are ``centres @ forces`` (N m).
     """
-    du = u_roller - u_counter
-    slide = math.sqrt(du * du + axial_slide * axial_slide)
-    mean = 0.5 * (u_roller + u_counter)
     totals = np.zeros(SLICE_FORCE_SIZE)
     for k in range(gaps.shape[0]):
-        if axial_slide == 0.0:
-            fn, ft, power, _ = line_contact(gaps[k], gap_rates[k], u_roller, u_counter, law)
-            rolling, axial = ft, 0.0
-        else:
-            fn, ft, power, _ = line_contact(gaps[k], gap_rates[k], mean + 0.5 * slide,
-                                               mean - 0.5 * slide, law)
-            rolling, axial = ft * du / slide, ft * axial_slide / slide
+        fn, rolling, axial, resistance, power = slice_contact(
+            gaps[k], gap_rates[k], u_roller[k], u_counter[k], axial_slide[k], law)
         forces[k, SF_NORMAL] = fn
         forces[k, SF_ROLLING] = rolling
         forces[k, SF_AXIAL] = axial
+        forces[k, SF_RESISTANCE] = resistance
         forces[k, SF_POWER] = power
-        totals[SF_NORMAL] += fn
-        totals[SF_ROLLING] += rolling
-        totals[SF_AXIAL] += axial
-        totals[SF_POWER] += power
+        for j in range(SLICE_FORCE_SIZE):
+            totals[j] += forces[k, j]
     return totals

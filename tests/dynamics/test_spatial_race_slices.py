@@ -1,0 +1,144 @@
+"""The spatial model's sliced race contacts against the planar kernel's race contacts,
+and the kinematics of a skewed and a tilted roller."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from bearing_mj import DEFAULT_PARAMETERS
+from bearing_mj.contact import line_contact_parameters
+from bearing_mj.contact.roller_slices import (SF_NORMAL, SLICE_FORCE_SIZE, slice_centres,
+                                              slice_gaps, slice_spec, sliced_contact)
+from bearing_mj.dynamics.kernel.contacts import inner_race, outer_race
+from bearing_mj.dynamics.kernel_parameters import law_specs
+from bearing_mj.dynamics.spatial.race_slices import (RACE_SLICE_SIZE, RS_AXIAL_SLIDE, RS_GAP,
+                                                     RS_GAP_RATE, RS_U_COUNTER, RS_U_ROLLER,
+                                                     race_slices, roller_wrench)
+from bearing_mj.geometry.derived import derive_geometry
+from bearing_mj.params import load_parameters
+from bearing_mj.thermal.lubricant import film_viscosity
+
+Z = np.array([0.0, 0.0, 1.0])
+ZERO = np.zeros(3)
+
+
+@pytest.fixture(scope="module")
+def bearing():
+    p = load_parameters(DEFAULT_PARAMETERS)
+    g = derive_geometry(p)
+    return p, g, law_specs(p, g, film_viscosity(p))
+
+
+def _sliced(inner, spec, slices, ring, roller, r):
+    """The spatial wrench on the roller: kinematics, the sliced law, the assembly."""
+    x = slice_centres(spec.length, slices)
+    kin = np.zeros((slices, RACE_SLICE_SIZE))
+    race_slices(inner, *ring, *roller, r, x, np.zeros(slices), kin)
+    forces = np.zeros((slices, SLICE_FORCE_SIZE))
+    sliced_contact(kin[:, RS_GAP].copy(), kin[:, RS_GAP_RATE].copy(),
+                   kin[:, RS_U_ROLLER].copy(), kin[:, RS_U_COUNTER].copy(),
+                   kin[:, RS_AXIAL_SLIDE].copy(),
+                   line_contact_parameters(slice_spec(spec, slices)), forces)
+    return kin, forces, roller_wrench(inner, kin, forces, r, spec.radius)
+
+
+#: A loaded roller near the bottom of the bearing, orbiting slower than ideal and sliding,
+#: the inner ring displaced and moving (SI).
+ROLLER_XY = (0.0041, -0.05839)
+ROLLER_V = (23.1, 1.7)
+ROLLER_SPIN = -4100.0
+RING_XY = (3e-7, -4.6e-6)
+RING_V = (0.002, -0.004)
+RING_SPIN = 2513.0
+
+
+@pytest.mark.parametrize("slices", [1, 8])
+def test_a_parallel_roller_gets_the_planar_kernels_inner_race_force(bearing, slices):
+    p, g, specs = bearing
+    spec, r, ri = specs["law_inner"], g.roller_radius, g.inner_raceway_radius
+    law = line_contact_parameters(spec)
+    for depth in (-2e-6, -0.3e-6, 0.4e-6):
+        # place the roller at this gap from the displaced ring
+        ux, uy = np.array(ROLLER_XY) / math.hypot(*ROLLER_XY)
+        x, y = RING_XY[0] + (ri + r + depth) * ux, RING_XY[1] + (ri + r + depth) * uy
+        state = np.zeros(64)
+        planar = inner_race(x, y, *ROLLER_V, ROLLER_SPIN, *RING_XY, *RING_V, r, ri, RING_SPIN,
+                            law, state, 0, 0.0, 0, math.inf)
+        ring = (np.array([*RING_XY, 0.0]), Z, np.array([*RING_V, 0.0]), ZERO, RING_SPIN, ri)
+        roller = (np.array([x, y, 1e-4]), Z, np.array([*ROLLER_V, 0.0]), ROLLER_SPIN * Z)
+        kin, forces, (force, moment) = _sliced(True, spec, slices, ring, roller, r)
+        assert kin[:, RS_GAP] == pytest.approx(depth, abs=1e-15)
+        assert (kin[:, RS_AXIAL_SLIDE] == 0.0).all()
+        scale = max(abs(planar[5]), 1.0)
+        assert forces[:, SF_NORMAL].sum() == pytest.approx(planar[5], rel=1e-9, abs=1e-9)
+        assert force[:2] == pytest.approx(planar[:2], rel=1e-9, abs=1e-9 * scale)
+        assert moment[2] == pytest.approx(planar[2], rel=1e-9, abs=1e-12 * scale)
+        assert abs(force[2]) < 1e-12 * scale
+        assert abs(moment[0]) + abs(moment[1]) < 1e-9 * scale   # symmetric slices
+
+
+@pytest.mark.parametrize("slices", [1, 8])
+def test_a_parallel_roller_gets_the_planar_kernels_outer_race_force(bearing, slices):
+    p, g, specs = bearing
+    spec, r, ro = specs["law_outer"], g.roller_radius, g.outer_raceway_radius
+    law = line_contact_parameters(spec)
+    ux, uy = np.array(ROLLER_XY) / math.hypot(*ROLLER_XY)
+    for depth in (-2e-6, 0.4e-6):
+        x, y = (ro - r - depth) * ux, (ro - r - depth) * uy
+        planar = outer_race(x, y, *ROLLER_V, ROLLER_SPIN, r, ro, law, np.zeros(64), 0, 0.0, 0,
+                            math.inf)
+        ring = (ZERO, Z, ZERO, ZERO, 0.0, ro)
+        roller = (np.array([x, y, 0.0]), Z, np.array([*ROLLER_V, 0.0]), ROLLER_SPIN * Z)
+        kin, forces, (force, moment) = _sliced(False, spec, slices, ring, roller, r)
+        assert kin[:, RS_GAP] == pytest.approx(depth, abs=1e-15)
+        scale = max(abs(planar[3]), 1.0)
+        assert forces[:, SF_NORMAL].sum() == pytest.approx(planar[3], rel=1e-9, abs=1e-9)
+        assert force[:2] == pytest.approx(planar[:2], rel=1e-9, abs=1e-9 * scale)
+        assert moment[2] == pytest.approx(planar[2], rel=1e-9, abs=1e-12 * scale)
+
+
+def test_a_skewed_roller_slides_along_its_race_axis(bearing):
+    """Skew psi about the contact normal: the surface of a roller spinning at w about its
+    own axis slides along the bearing's axis at r w sin(psi) n_x (n_x: the slice's normal
+    leans by x_k sin(psi) / rho); its gaps grow only in the second order."""
+    p, g, specs = bearing
+    r, ro = g.roller_radius, g.outer_raceway_radius
+    rho, spin, speed = ro - r + 1e-6, -4100.0, 23.0
+    for psi in (0.0, 1e-3, 5e-3):
+        e = np.array([0.0, -math.sin(psi), math.cos(psi)])
+        ring = (ZERO, Z, ZERO, ZERO, 0.0, ro)
+        roller = (np.array([rho, 0.0, 0.0]), e, np.array([0.0, speed, 0.0]), spin * e)
+        x = slice_centres(g.roller_length, 8)
+        kin = np.zeros((8, RACE_SLICE_SIZE))
+        race_slices(False, *ring, *roller, r, x, np.zeros(8), kin)
+        # the roller's surface at +r n: omega x (r n) = r w (e x n), along z r w sin(psi) n_x
+        radial = np.hypot(rho, x * math.sin(psi))
+        assert kin[:, RS_AXIAL_SLIDE] == pytest.approx(r * spin * math.sin(psi) * rho / radial,
+                                                       rel=1e-12, abs=1e-15)
+        assert kin[:, RS_GAP] == pytest.approx(-1e-6 + (rho - radial), abs=1e-15)
+
+
+def test_a_tilted_roller_has_the_slice_gaps_of_its_tilt(bearing):
+    """Tilt theta about the rolling direction: the gaps are h_0 + x_k sin(theta), the
+    sliced law's h_0 + x_k tan(theta) to x_k theta^3 / 2, and the normal forces' moment
+    about the roller's middle is the wrench's component along the rolling direction."""
+    p, g, specs = bearing
+    spec, r, ri = specs["law_inner"], g.roller_radius, g.inner_raceway_radius
+    theta, middle = 1e-3, -1e-6
+    e = np.array([math.sin(theta), 0.0, math.cos(theta)])
+    ring = (ZERO, Z, ZERO, ZERO, 0.0, ri)
+    roller = (np.array([ri + r + middle, 0.0, 0.0]), e, ZERO, ZERO)
+    kin, forces, (force, moment) = _sliced(True, spec, 16, ring, roller, r)
+    x = slice_centres(spec.length, 16)
+    expected = np.zeros(16)
+    slice_gaps(middle, theta, x, np.zeros(16), expected)
+    assert kin[:, RS_GAP] == pytest.approx(middle + x * math.sin(theta), abs=1e-15)
+    assert kin[:, RS_GAP] == pytest.approx(
+        expected, abs=1.001 * np.abs(x).max() * (math.tan(theta) - math.sin(theta)))
+    # the gap opens towards +x: the -x end carries the load
+    assert forces[:, SF_NORMAL][x < 0].sum() > 10 * forces[:, SF_NORMAL][x > 0].sum()
+    # the normal forces' lever x_k e: moment x_k F_k (e x n) = x_k F_k y cos(theta)
+    assert moment[1] == pytest.approx(math.cos(theta) * (x @ forces[:, SF_NORMAL]), rel=1e-9)
