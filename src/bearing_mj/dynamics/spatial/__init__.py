@@ -7,6 +7,8 @@ tested against the planar kernel and waits for it.
 
 Modules
 -------
+bodies       free bodies and the tilting inner ring between MuJoCo's qpos/qvel/qfrc and
+             world-frame vectors
 race_slices  a roller's race contacts in slices from the bodies' spatial state: gaps,
              rates, surface speeds, and the sliced law's force and moment on the roller
 """
