@@ -1,5 +1,9 @@
 """The spatial model's sliced race contacts against the planar kernel's race contacts,
-and the kinematics of a skewed and a tilted roller."""
+and the kinematics of a skewed and a tilted roller.
+
+The planar contacts run as their Python functions over the compiled law (``py_func``):
+compiled on their own they would each compile the law's long body again.
+"""
 
 from __future__ import annotations
 
@@ -65,7 +69,7 @@ def test_a_parallel_roller_gets_the_planar_kernels_inner_race_force(bearing, sli
         ux, uy = np.array(ROLLER_XY) / math.hypot(*ROLLER_XY)
         x, y = RING_XY[0] + (ri + r + depth) * ux, RING_XY[1] + (ri + r + depth) * uy
         state = np.zeros(64)
-        planar = inner_race(x, y, *ROLLER_V, ROLLER_SPIN, *RING_XY, *RING_V, r, ri, RING_SPIN,
+        planar = inner_race.py_func(x, y, *ROLLER_V, ROLLER_SPIN, *RING_XY, *RING_V, r, ri, RING_SPIN,
                             law, state, 0, 0.0, 0, math.inf)
         ring = (np.array([*RING_XY, 0.0]), Z, np.array([*RING_V, 0.0]), ZERO, RING_SPIN, ri)
         roller = (np.array([x, y, 1e-4]), Z, np.array([*ROLLER_V, 0.0]), ROLLER_SPIN * Z)
@@ -88,7 +92,7 @@ def test_a_parallel_roller_gets_the_planar_kernels_outer_race_force(bearing, sli
     ux, uy = np.array(ROLLER_XY) / math.hypot(*ROLLER_XY)
     for depth in (-2e-6, 0.4e-6):
         x, y = (ro - r - depth) * ux, (ro - r - depth) * uy
-        planar = outer_race(x, y, *ROLLER_V, ROLLER_SPIN, r, ro, law, np.zeros(64), 0, 0.0, 0,
+        planar = outer_race.py_func(x, y, *ROLLER_V, ROLLER_SPIN, r, ro, law, np.zeros(64), 0, 0.0, 0,
                             math.inf)
         ring = (ZERO, Z, ZERO, ZERO, 0.0, ro)
         roller = (np.array([x, y, 0.0]), Z, np.array([*ROLLER_V, 0.0]), ROLLER_SPIN * Z)

@@ -145,6 +145,33 @@ def slice_gaps(middle_gap, tilt, centres, drops, gaps):
         gaps[k] = middle_gap + centres[k] * slope + drops[k]
 
 
+@njit(cache=True)
+def slice_law(gap, gap_rate, u_roller, u_counter, law):
+    """The line-contact law of one slice, compiled once as a function of its own.
+
+    :func:`.line_contact.line_contact_state` is inlined wherever it is called; every
+    slice function calls this one instead, so the law's long body is compiled once for
+    all of them.
+
+    Parameters
+    ----------
+    gap, gap_rate : float
+        The slice's gap (m) and its rate (m/s).
+    u_roller, u_counter : float
+        The surface speeds along the tangent, relative to the conjunction (m/s).
+    law : numpy.ndarray
+        One slice's law (its entries in their layout's units).
+
+    Returns
+    -------
+    tuple
+        The normal and tangential force (N), the dissipated power (W) and the films'
+        rolling force F_R (N).
+    """
+    state = line_contact_state(gap, gap_rate, u_roller, u_counter, law)
+    return state[0], state[1], state[2], state[8]
+
+
 @njit(cache=True, inline="always")
 def slice_contact(gap, gap_rate, u_roller, u_counter, axial_slide, law):
     """One slice's lubricated line contact, sliding along the rolling direction and the axis.
@@ -169,15 +196,15 @@ def slice_contact(gap, gap_rate, u_roller, u_counter, axial_slide, law):
         tangent and along its axis (N), the films' rolling force F_R (N, signed as the
         planar law's) and the dissipated power of friction and damping (W).
     """
-    if axial_slide == 0.0:
-        state = line_contact_state(gap, gap_rate, u_roller, u_counter, law)
-        return state[0], state[1], 0.0, state[8], state[2]
     du = u_roller - u_counter
     slide = math.sqrt(du * du + axial_slide * axial_slide)
-    mean = 0.5 * (u_roller + u_counter)
-    state = line_contact_state(gap, gap_rate, mean + 0.5 * slide, mean - 0.5 * slide, law)
-    return (state[0], state[1] * du / slide, state[1] * axial_slide / slide, state[8],
-            state[2])
+    if axial_slide != 0.0:   # the same entrainment sum, the slide's whole magnitude
+        mean = 0.5 * (u_roller + u_counter)
+        u_roller, u_counter = mean + 0.5 * slide, mean - 0.5 * slide
+    fn, ft, power, resistance = slice_law(gap, gap_rate, u_roller, u_counter, law)
+    if axial_slide == 0.0:
+        return fn, ft, 0.0, resistance, power
+    return fn, ft * du / slide, ft * axial_slide / slide, resistance, power
 
 
 @njit(cache=True)
