@@ -311,6 +311,11 @@ def converged_from(rows: list[Row], key: str, columns: tuple[str, ...], bound: f
     return None
 
 
+def by_size(rows: list[Row], column: str) -> list[Row]:
+    """``rows`` by the size of ``column``, largest first."""
+    return sorted(rows, key=lambda r: -abs(r[column]))
+
+
 def record_header(study: Study) -> str:
     """The block every study page opens with: the commit, the machine, the commands."""
     r = study.record
@@ -355,10 +360,13 @@ def environment() -> jinja2.Environment:
     env.globals.update(quantities, study=Study, record_header=record_header,
                        sensitivity=sensitivity, paper_against_bands=paper_against_bands,
                        demo_text=demo_text, demo_result=demo_result, converged_from=converged_from,
+                       by_size=by_size,
                        max=max, min=min,
                        sum=sum, abs=abs, round=round)
     env.filters.update(quantities)   # also for map("peak_force", "uncoupled_")
     env.tests["containing"] = lambda text, part: part in text
+    env.tests["striking"] = lambda row: onset_rate(row) > 0.0   # rollers strike walls
+    env.tests["struck_hard"] = lambda row: peak_force(row) > 100.0   # N, with coupling
     return env
 
 
