@@ -20,7 +20,7 @@ from bearing_mj.dynamics.kernel.contacts import inner_race, outer_race
 from bearing_mj.dynamics.kernel_parameters import law_specs
 from bearing_mj.dynamics.spatial.race_slices import (RACE_SLICE_SIZE, RS_AXIAL_SLIDE, RS_GAP,
                                                      RS_GAP_RATE, RS_U_COUNTER, RS_U_ROLLER,
-                                                     race_slices, roller_wrench)
+                                                     race_slices, ring_wrench, roller_wrench)
 from bearing_mj.geometry.derived import derive_geometry
 from bearing_mj.params import load_parameters
 from bearing_mj.thermal.lubricant import film_viscosity
@@ -82,6 +82,10 @@ def test_a_parallel_roller_gets_the_planar_kernels_inner_race_force(bearing, sli
         assert moment[2] == pytest.approx(planar[2], rel=1e-9, abs=1e-12 * scale)
         assert abs(force[2]) < 1e-12 * scale
         assert abs(moment[0]) + abs(moment[1]) < 1e-9 * scale   # symmetric slices
+        ring_force, ring_moment = ring_wrench(True, kin, forces, ri, spec.radius)
+        assert ring_force[:2] == pytest.approx(planar[3:5], rel=1e-9, abs=1e-9 * scale)
+        # the imposed spin's drive power, -spin (moment . a), the planar kernel's
+        assert -RING_SPIN * ring_moment[2] == pytest.approx(planar[6], rel=1e-9, abs=1e-9)
 
 
 @pytest.mark.parametrize("slices", [1, 8])

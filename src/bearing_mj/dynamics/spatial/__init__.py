@@ -10,5 +10,5 @@ Modules
 bodies       free bodies and the tilting inner ring between MuJoCo's qpos/qvel/qfrc and
              world-frame vectors
 race_slices  a roller's race contacts in slices from the bodies' spatial state: gaps,
-             rates, surface speeds, and the sliced law's force and moment on the roller
+             rates, surface speeds, and the sliced law's wrenches on the roller and ring
 """

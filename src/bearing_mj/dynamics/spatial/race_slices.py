@@ -47,6 +47,8 @@ RACE_SLICE_FIELDS = (
     ("axis", 3),           # a, the ring's axis (-)
     ("lever", 3),          # the roller's contact point less its centre p (m)
     ("centre_lever", 3),   # the slice centre less p, x_k e (m)
+    ("ring_lever", 3),     # the conjunction (the ring's contact point) less c (m)
+    ("axis_lever", 3),     # the ring's axis point level with the slice, less c (m)
 )
 _RS, RACE_SLICE_SIZE = field_offsets(RACE_SLICE_FIELDS)
 RS_GAP = _RS["gap"]
@@ -59,6 +61,8 @@ RS_TANGENT = _RS["tangent"]
 RS_AXIS = _RS["axis"]
 RS_LEVER = _RS["lever"]
 RS_CENTRE_LEVER = _RS["centre_lever"]
+RS_RING_LEVER = _RS["ring_lever"]
+RS_AXIS_LEVER = _RS["axis_lever"]
 
 
 @njit(inline="always")
@@ -124,6 +128,8 @@ def race_slices(inner, centre, axis, ring_velocity, tilt_rate, spin, ring_radius
         row[RS_AXIS:RS_AXIS + 3] = axis
         row[RS_LEVER:RS_LEVER + 3] = lever
         row[RS_CENTRE_LEVER:RS_CENTRE_LEVER + 3] = arm
+        row[RS_RING_LEVER:RS_RING_LEVER + 3] = q
+        row[RS_AXIS_LEVER:RS_AXIS_LEVER + 3] = (d @ axis) * axis
 
 
 @njit(cache=True)
@@ -166,4 +172,48 @@ def roller_wrench(inner, kin, forces, r, law_radius):
         force += surface + pressure
         moment += (_cross(row[RS_LEVER:RS_LEVER + 3], surface)
                    + _cross(row[RS_CENTRE_LEVER:RS_CENTRE_LEVER + 3], pressure))
+    return force, moment
+
+
+@njit(cache=True)
+def ring_wrench(inner, kin, forces, ring_radius, law_radius):
+    """The force and the moment about its centre that the sliced law puts on the ring.
+
+    As the planar kernel places them: each slice's normal force along -n (inner race) or
+    +n (outer), minus its tangential forces and -F_R on the ring's surface at the
+    conjunction, and the pressure's tangential part 2 F_R R / R_ring on the ring's axis
+    level with the slice. The power the imposed spin takes from the drive is then
+    -spin (moment . a).
+
+    Parameters
+    ----------
+    inner : bool
+        True: the inner race; False: the outer.
+    kin : numpy.ndarray
+        The slices' kinematics (:func:`race_slices`; each in its field's unit).
+    forces : numpy.ndarray
+        The slices' forces (``contact.roller_slices.sliced_contact``; N, the power W: its
+        columns' units).
+    ring_radius, law_radius : float
+        The raceway's radius and the law's equivalent radius R (m).
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        The force on the ring (N) and its moment about the ring's centre (N m).
+    """
+    sense = 1.0 if inner else -1.0
+    force = np.zeros(3)
+    moment = np.zeros(3)
+    for k in range(kin.shape[0]):
+        row, f = kin[k], forces[k]
+        n = row[RS_NORMAL:RS_NORMAL + 3]
+        t = row[RS_TANGENT:RS_TANGENT + 3]
+        a = row[RS_AXIS:RS_AXIS + 3]
+        resistance = f[SF_RESISTANCE]
+        surface = (-sense * f[SF_NORMAL]) * n - (f[SF_ROLLING] + resistance) * t - f[SF_AXIAL] * a
+        pressure = (2.0 * resistance * law_radius / ring_radius) * t
+        force += surface + pressure
+        moment += (_cross(row[RS_RING_LEVER:RS_RING_LEVER + 3], surface)
+                   + _cross(row[RS_AXIS_LEVER:RS_AXIS_LEVER + 3], pressure))
     return force, moment
