@@ -7,8 +7,10 @@ tested against the planar kernel and waits for it.
 
 Modules
 -------
-bodies       free bodies and the tilting inner ring between MuJoCo's qpos/qvel/qfrc and
-             world-frame vectors
-race_slices  a roller's race contacts in slices from the bodies' spatial state: gaps,
-             rates, surface speeds, and the sliced law's wrenches on the roller and ring
+bodies         free bodies and the tilting inner ring between MuJoCo's qpos/qvel/qfrc
+               and world-frame vectors
+pocket_slices  a roller's slices against one wall of its pocket in a free cage: gaps,
+               normals, edge weights
+race_slices    a roller's race contacts in slices from the bodies' spatial state: gaps,
+               rates, surface speeds, and the sliced law's wrenches on roller and ring
 """
