@@ -6,7 +6,9 @@ For the default bearing's heaviest inner-race contact at 24000 r/min and 900 N
 (scripts/slice_convergence.py), aligned and tilted by 1 mrad, prints the time of one
 whole-roller evaluation of the planar law (``contact.line_contact``) and of the sliced
 contact at each slice count (``contact.roller_slices.sliced_contact``, n evaluations of
-the law over l/n), and their ratio, all measured in this run (best of several repeats).
+the law over l/n), and their ratio; then both with the planar kernel's memo per contact
+(per slice), the gaps moving by 0.1 nm between calls as between integrator stages; all
+measured in this run (best of several repeats).
 The spatial step kernel is not built, so this is the race contacts' share of its cost,
 not a step ratio; it bounds what slicing alone adds.
 """
@@ -21,9 +23,10 @@ from numba import njit
 from slice_convergence import LOAD_N, SPEED_RPM, crown
 
 from bearing_mj import DEFAULT_PARAMETERS
-from bearing_mj.contact import line_contact, line_contact_parameters
+from bearing_mj.contact import MEMO_SIZE, line_contact, line_contact_memo, line_contact_parameters
 from bearing_mj.contact.roller_slices import (SF_NORMAL, SLICE_FORCE_SIZE, slice_centres,
-                                              slice_gaps, slice_spec, sliced_contact)
+                                              slice_gaps, slice_spec, sliced_contact,
+                                              sliced_contact_memo)
 from bearing_mj.dynamics.kernel_parameters import law_specs
 from bearing_mj.geometry.derived import derive_geometry
 from bearing_mj.params import load_parameters
@@ -52,6 +55,27 @@ def _sliced(n, gaps, rates, u_r, u_w, axial, law, forces):
     return total
 
 
+@njit(cache=False)
+def _planar_memo(n, gap, u_r, u_w, law, memo):
+    total = 0.0
+    for i in range(n):   # stage-sized changes: 0.1 nm up and down
+        f, t, p, _, _ = line_contact_memo(gap + 1e-10 * (i % 2), 0.0, u_r, u_w, law, memo, 0)
+        total += f + t + p
+    return total
+
+
+@njit(cache=False)
+def _sliced_memo(n, gaps, rates, u_r, u_w, axial, law, memo, forces):
+    total = 0.0
+    for i in range(n):
+        step = 1e-10 if i % 2 else -1e-10
+        for k in range(gaps.shape[0]):
+            gaps[k] += step
+        totals = sliced_contact_memo(gaps, rates, u_r, u_w, axial, law, memo, forces)
+        total += totals[SF_NORMAL]
+    return total
+
+
 def _best(run) -> float:
     """The best time of REPEATS runs of CALLS evaluations, per evaluation (s)."""
     best = float("inf")
@@ -74,7 +98,11 @@ def main() -> int:
     speed, gap = 74.9, 0.48e-6        # the study's surface speed (m/s) and middle gap (m)
     _planar(1, gap, speed, 0.99 * speed, whole)
     planar = _best(lambda: _planar(CALLS, gap, speed, 0.99 * speed, whole))
-    print(f"planar law, one whole roller: {planar * 1e9:.0f} ns")
+    memo = np.zeros(MEMO_SIZE)
+    _planar_memo(1, gap, speed, 0.99 * speed, whole, memo)
+    planar_memo = _best(lambda: _planar_memo(CALLS, gap, speed, 0.99 * speed, whole, memo))
+    print(f"planar law, one whole roller: {planar * 1e9:.0f} ns; with its memo "
+          f"(0.1 nm steps): {planar_memo * 1e9:.0f} ns")
     for tilt in (0.0, 1e-3):
         for n in args.slices:
             x = slice_centres(g.roller_length, n)
@@ -85,8 +113,13 @@ def main() -> int:
                       np.zeros(n), law, np.zeros((n, SLICE_FORCE_SIZE)))
             _sliced(1, *arrays)
             sliced = _best(lambda: _sliced(CALLS, *arrays))
+            memos = np.zeros(n * MEMO_SIZE)
+            _sliced_memo(1, *arrays[:6], memos, arrays[6])
+            memoised = _best(lambda: _sliced_memo(CALLS, *arrays[:6], memos, arrays[6]))
             print(f"tilt {tilt * 1e3:g} mrad, {n:3d} slices: {sliced * 1e9:7.0f} ns "
-                  f"({sliced / n * 1e9:4.0f} ns a slice), {sliced / planar:5.2f} x the planar law")
+                  f"({sliced / n * 1e9:4.0f} ns a slice), {sliced / planar:5.2f} x the planar "
+                  f"law; with memos {memoised * 1e9:7.0f} ns, {memoised / planar_memo:5.2f} x "
+                  "the planar law with its memo")
     return 0
 
 

@@ -154,3 +154,29 @@ def test_dry_slices_of_a_tilted_crowned_roller_carry_iso_16281s_lamina_loads():
     assert extra == pytest.approx(at_rest, rel=0.05)
     assert forces[~loaded, SF_NORMAL].max() < 0.02 * q.max()    # open: the film's only
     assert x @ forces[:, SF_NORMAL] == pytest.approx(x @ q, rel=0.05)
+
+
+@pytest.mark.parametrize("name", SPECS)
+def test_the_memo_per_slice_gives_the_laws_results(name):
+    """Along a walk of stage-sized changes through the contact and film regimes, with and
+    without an axial slide, the memoised slices agree with the law evaluated afresh (to
+    the contact solve's tolerance where the memo warm-starts it)."""
+    from bearing_mj.contact import MEMO_SIZE
+    from bearing_mj.contact.roller_slices import sliced_contact_memo
+
+    slices = 8
+    law = line_contact_parameters(slice_spec(SPECS[name], slices))
+    memo = np.zeros(slices * MEMO_SIZE)
+    rng = np.random.default_rng(3)
+    gaps = np.linspace(-3e-6, 2e-6, slices)
+    for step in range(200):
+        gaps += rng.normal(0.0, 2e-9, slices)
+        rates = rng.normal(0.0, 1e-3, slices)
+        u_r = 20.0 + rng.normal(0.0, 0.05, slices)
+        u_w = 19.5 + rng.normal(0.0, 0.05, slices)
+        axial = np.full(slices, 0.0 if step % 2 else 0.3)
+        fresh, with_memo = np.zeros((slices, SLICE_FORCE_SIZE)), np.zeros((slices, SLICE_FORCE_SIZE))
+        sliced_contact(gaps, rates, u_r, u_w, axial, law, fresh)
+        sliced_contact_memo(gaps, rates, u_r, u_w, axial, law, memo, with_memo)
+        scale = np.abs(fresh).max(axis=0) + 1e-300
+        assert (np.abs(with_memo - fresh) <= 1e-10 * scale).all(), step

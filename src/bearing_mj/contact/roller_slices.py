@@ -54,6 +54,7 @@ from numba import njit
 
 from ..offsets import field_offsets
 from .line_contact import line_contact_state
+from .line_contact_memo import MEMO_SIZE, line_contact_memo
 from .line_contact_parameters import LineContactSpec
 
 # ---- one slice's results, a row of the ``forces`` array (offsets generated) -----------
@@ -173,45 +174,57 @@ def slice_law(gap, gap_rate, u_roller, u_counter, law):
 
 
 @njit(cache=True, inline="always")
-def slice_contact(gap, gap_rate, u_roller, u_counter, axial_slide, law):
-    """One slice's lubricated line contact, sliding along the rolling direction and the axis.
+def slide_speeds(u_roller, u_counter, axial_slide):
+    """The surface speeds the law is evaluated at for a slide in two directions.
+
+    With an axial slide the law sees the same entrainment sum and the slide's whole
+    magnitude s = sqrt(du^2 + s_a^2) (isotropic traction); without one, the speeds
+    themselves.
 
     Parameters
     ----------
-    gap, gap_rate : float
-        The slice's gap h_k (m) and its rate (m/s).
     u_roller, u_counter : float
         The roller's and the raceway's surface speeds along the rolling tangent, relative
         to the conjunction (m/s).
     axial_slide : float
         s_a, the roller surface's speed along its axis relative to the raceway's (m/s).
-    law : numpy.ndarray
-        One slice's law (:func:`slice_spec` through ``line_contact_parameters``; its
-        entries in their layout's units).
 
     Returns
     -------
     tuple of float
-        The normal force (N), the tangential force on the roller along the rolling
-        tangent and along its axis (N), the films' rolling force F_R (N, signed as the
-        planar law's) and the dissipated power of friction and damping (W).
+        The two speeds for the law (m/s), du = u_r - u_w and s (m/s).
     """
     du = u_roller - u_counter
-    slide = math.sqrt(du * du + axial_slide * axial_slide)
-    if axial_slide != 0.0:   # the same entrainment sum, the slide's whole magnitude
-        mean = 0.5 * (u_roller + u_counter)
-        u_roller, u_counter = mean + 0.5 * slide, mean - 0.5 * slide
-    fn, ft, power, resistance = slice_law(gap, gap_rate, u_roller, u_counter, law)
     if axial_slide == 0.0:
-        return fn, ft, 0.0, resistance, power
-    return fn, ft * du / slide, ft * axial_slide / slide, resistance, power
+        return u_roller, u_counter, du, abs(du)
+    slide = math.sqrt(du * du + axial_slide * axial_slide)
+    mean = 0.5 * (u_roller + u_counter)
+    return mean + 0.5 * slide, mean - 0.5 * slide, du, slide
+
+
+@njit(cache=True, inline="always")
+def _record(forces, totals, k, fn, ft, du, slide, axial_slide, resistance, power):
+    """Slice k's row of ``forces`` (its traction shared along du and s_a), added to
+    ``totals``."""
+    if axial_slide == 0.0:
+        rolling, axial = ft, 0.0
+    else:
+        rolling, axial = ft * du / slide, ft * axial_slide / slide
+    forces[k, SF_NORMAL] = fn
+    forces[k, SF_ROLLING] = rolling
+    forces[k, SF_AXIAL] = axial
+    forces[k, SF_RESISTANCE] = resistance
+    forces[k, SF_POWER] = power
+    for j in range(SLICE_FORCE_SIZE):
+        totals[j] += forces[k, j]
 
 
 @njit(cache=True)
 def sliced_contact(gaps, gap_rates, u_roller, u_counter, axial_slide, law, forces):
-    """Every slice's lubricated line contact (:func:`slice_contact`) into ``forces``.
+    """Every slice's lubricated line contact into ``forces``, the law evaluated afresh.
 
-    Rows of ``forces`` as :data:`SLICE_FORCE_FIELDS`.
+    Rows of ``forces`` as :data:`SLICE_FORCE_FIELDS`; each slice's speeds as
+    :func:`slide_speeds`.
 
     Parameters
     ----------
@@ -237,13 +250,49 @@ def sliced_contact(gaps, gap_rates, u_roller, u_counter, axial_slide, law, force
     """
     totals = np.zeros(SLICE_FORCE_SIZE)
     for k in range(gaps.shape[0]):
-        fn, rolling, axial, resistance, power = slice_contact(
-            gaps[k], gap_rates[k], u_roller[k], u_counter[k], axial_slide[k], law)
-        forces[k, SF_NORMAL] = fn
-        forces[k, SF_ROLLING] = rolling
-        forces[k, SF_AXIAL] = axial
-        forces[k, SF_RESISTANCE] = resistance
-        forces[k, SF_POWER] = power
-        for j in range(SLICE_FORCE_SIZE):
-            totals[j] += forces[k, j]
+        u_r, u_w, du, slide = slide_speeds(u_roller[k], u_counter[k], axial_slide[k])
+        fn, ft, power, resistance = slice_law(gaps[k], gap_rates[k], u_r, u_w, law)
+        _record(forces, totals, k, fn, ft, du, slide, axial_slide[k], resistance, power)
+    return totals
+
+
+@njit(cache=True)
+def sliced_contact_memo(gaps, gap_rates, u_roller, u_counter, axial_slide, law, memo,
+                        forces):
+    """:func:`sliced_contact` with the planar kernel's memo for every slice.
+
+    Slice k's memo is ``memo[k * MEMO_SIZE:(k + 1) * MEMO_SIZE]``
+    (:func:`.line_contact_memo.line_contact_memo`: bit-identical where it skips the
+    film's work, to the solver's tolerance where it warm-starts the contact regime).
+
+    Parameters
+    ----------
+    gaps, gap_rates : numpy.ndarray
+        Each slice's gap h_k (m) and its rate (m/s).
+    u_roller, u_counter : numpy.ndarray
+        Each slice's roller and raceway surface speeds along the rolling tangent, relative
+        to the conjunction (m/s).
+    axial_slide : numpy.ndarray
+        Each slice's s_a (m/s).
+    law : numpy.ndarray
+        One slice's law (its entries in their layout's units).
+    memo : numpy.ndarray
+        n memos (``MEMO_FIELDS``, in their units), zero or written by earlier calls with
+        the same law, renewed in place.
+    forces : numpy.ndarray
+        Output, shape (n, SLICE_FORCE_SIZE), written in place (N, the power W: its
+        columns' units).
+
+    Returns
+    -------
+    numpy.ndarray
+        The sums over the slices, laid out as one row of ``forces`` (N, the power W: its
+        columns' units).
+    """
+    totals = np.zeros(SLICE_FORCE_SIZE)
+    for k in range(gaps.shape[0]):
+        u_r, u_w, du, slide = slide_speeds(u_roller[k], u_counter[k], axial_slide[k])
+        fn, ft, power, _, resistance = line_contact_memo(gaps[k], gap_rates[k], u_r, u_w, law,
+                                                         memo, k * MEMO_SIZE)
+        _record(forces, totals, k, fn, ft, du, slide, axial_slide[k], resistance, power)
     return totals
