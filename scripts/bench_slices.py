@@ -17,9 +17,11 @@ from __future__ import annotations
 
 import argparse
 import time
+import tomllib
 
 import numpy as np
 from numba import njit
+from slice_convergence import FOLDER as FIGURES
 from slice_convergence import LOAD_N, SPEED_RPM, crown
 
 from bearing_mj import DEFAULT_PARAMETERS
@@ -95,7 +97,8 @@ def main() -> int:
     g = derive_geometry(p)
     spec = law_specs(p, g, film_viscosity(p))["law_inner"]
     whole = line_contact_parameters(spec)
-    speed, gap = 74.9, 0.48e-6        # the study's surface speed (m/s) and middle gap (m)
+    study = tomllib.loads((FIGURES / "run.toml").read_text(encoding="utf-8"))
+    speed, gap = study["surface_speed_m_s"], study["middle_gap_um"] * 1e-6   # (m/s), (m)
     _planar(1, gap, speed, 0.99 * speed, whole)
     planar = _best(lambda: _planar(CALLS, gap, speed, 0.99 * speed, whole))
     memo = np.zeros(MEMO_SIZE)

@@ -4,13 +4,14 @@ against the number of slices, for the default bearing's heaviest inner-race cont
     .venv/bin/python scripts/slice_convergence.py
 
 The contact (contact.roller_slices): the default roller with its logarithmic crown
-(geometry.roller_crown_*), on the inner race at 24000 r/min (ideal rolling, no slide)
-with the film viscosity of the default set, its middle pressed in as far as the aligned
-roller needs to carry the heaviest roller load of ISO/TS 16281's laminae at 900 N and
-the default's operating clearance at 25 C. That middle gap is then kept while the roller
-tilts by 0 to 2 mrad against the race; each tilt is cut into 1 to 128 slices, against
-1024 as the reference, at a slide of 1 % of the surface speed. Stores docs/figures/slice_convergence/ (results.csv, run.toml)
-and renders docs/validation/slice_convergence.md (scripts/validation_pages.py).
+(geometry.roller_crown_*), on the inner race at 24000 r/min (ideal rolling, with a slide
+of 1 % of the surface speed) with the film viscosity of the default set, its middle
+pressed in as far as the aligned roller needs to carry the heaviest roller load of
+ISO/TS 16281's laminae at 900 N and the default's running clearance at 25 C. That middle
+gap is then kept while the roller tilts by 0 to 2 mrad against the race; each tilt is
+cut into 1 to 128 slices, against 1024 as the reference. Stores
+docs/figures/slice_convergence/ (results.csv, run.toml) and renders
+docs/validation/slice_convergence.md (scripts/validation_pages.py).
 """
 
 from __future__ import annotations
@@ -77,11 +78,12 @@ def contact(p, spec, speed, middle_gap, tilt, slices):
 
 
 def heaviest_roller_load(p) -> float:
-    """The heaviest roller's load of ISO/TS 16281's laminae at LOAD_N (N)."""
+    """The heaviest roller's load of ISO/TS 16281's laminae at LOAD_N (N); the laminae
+    take the crown at both of a roller's contacts themselves (2 P)."""
     g = p.geometry
     x = lamina_positions(g.roller_length, 30)
     clearance = clearance_chain(p).running
-    loads = lamina_loads(LOAD_N, g.roller_count, g.roller_length, clearance, 2 * crown(p, x))
+    loads = lamina_loads(LOAD_N, g.roller_count, g.roller_length, clearance, crown(p, x))
     return float(loads.loads.sum(axis=1).max())
 
 
@@ -119,7 +121,7 @@ def main() -> int:
     g = derive_geometry(p)
     spec = law_specs(p, g, film_viscosity(p))["law_inner"]
     kin = ideal_kinematics(p.operating.speed, g.pitch_radius * 2, g.roller_radius * 2)
-    speed = (p.operating.speed - kin.cage_speed) * (g.pitch_radius - g.roller_radius)
+    speed = (p.operating.speed - kin.cage_speed) * g.inner_raceway_radius
     load = heaviest_roller_load(p)
     middle = brentq(lambda h: contact(p, spec, speed, h, 0.0, REFERENCE_SLICES)[0] - load,
                     -20e-6, 5e-6, xtol=1e-15)

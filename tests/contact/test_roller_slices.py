@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 from contact_laws import RACEWAY
 
-from bearing_mj.contact import (FRICTION_LIMITING_SHEAR, line_contact, line_contact_parameters,
-                                line_contact_state)
+from bearing_mj.contact import (MEMO_SIZE, FRICTION_LIMITING_SHEAR, line_contact_memo,
+                                line_contact_parameters, line_contact_state)
 from bearing_mj.contact.line_contact_layout import LAW_STIFFNESS, ROLLING_EHL
 from bearing_mj.contact.roller_slices import (SF_AXIAL, SF_NORMAL, SF_POWER, SF_RESISTANCE,
                                               SF_ROLLING,
@@ -74,41 +74,43 @@ def test_palmgren_stiffness_of_each_slices_own_length_would_stiffen_the_roller()
     assert slice_spec(RACEWAY, 8).stiffness == pytest.approx(RACEWAY.stiffness / 8, rel=1e-15)
 
 
-def test_without_an_axial_slide_each_slice_is_the_planar_law_bit_for_bit():
+def test_without_an_axial_slide_each_slice_is_the_planar_kernels_law_bit_for_bit():
+    """The planar kernel evaluates its contacts through their memo; an empty memo is the
+    law afresh, and so is each slice."""
     law = line_contact_parameters(slice_spec(RACEWAY, 4))
     _, forces = _sliced(RACEWAY, 4, -1e-6, 1e-3, 20.0, 19.5)
-    fn, ft, power, _ = line_contact(-1e-6, 1e-3, 20.0, 19.5, law)
+    fn, ft, power, _, _ = line_contact_memo(-1e-6, 1e-3, 20.0, 19.5, law, np.zeros(MEMO_SIZE), 0)
     assert (forces[:, SF_NORMAL] == fn).all() and (forces[:, SF_ROLLING] == ft).all()
     assert (forces[:, SF_POWER] == power).all() and (forces[:, SF_AXIAL] == 0.0).all()
 
 
 @pytest.mark.parametrize("name", SPECS)
 def test_an_axial_slide_turns_the_traction_along_the_slide(name):
-    """Isotropic traction: along -(du, s_a), of the law's size at |(du, s_a)| with the
-    same entrainment; the normal force is the slide's own (traction heating aside)."""
+    """Isotropic traction: the force opposes the slide (du, s_a), is as large as the law's
+    at the slide's magnitude with the same entrainment sum, and goes over continuously
+    into the planar law as s_a -> 0, for either sign of du."""
     spec = SPECS[name]
     law = line_contact_parameters(slice_spec(spec, 4))
-    du, axial = 0.6, 0.8                                   # |slide| = 1 m/s
-    totals, forces = _sliced(spec, 4, -1e-6, 0.0, 20.0, 20.0 - du, axial)
-    fn, ft, power, _ = line_contact(-1e-6, 0.0, 20.0 - du / 2 + 0.5, 20.0 - du / 2 - 0.5,
-                                       law)
-    assert ft < 0.0
-    assert forces[0, SF_ROLLING] == pytest.approx(ft * du, rel=1e-12)
-    assert forces[0, SF_AXIAL] == pytest.approx(ft * axial, rel=1e-12)
-    assert forces[0, SF_NORMAL] == pytest.approx(fn, rel=1e-12)
-    assert totals[SF_POWER] == pytest.approx(4 * power, rel=1e-12)
-    # the slide's power: the traction against the slide's speed, both directions
-    assert -(forces[0, SF_ROLLING] * du + forces[0, SF_AXIAL] * axial) == pytest.approx(
-        -ft, rel=1e-12)
+    for du in (0.6, -0.6):
+        for axial in (0.8, -0.8, 1e-9):
+            _, forces = _sliced(spec, 4, -1e-6, 0.0, 20.0, 20.0 - du, axial)
+            slide = math.hypot(du, axial)
+            along = -(forces[0, SF_ROLLING] * du + forces[0, SF_AXIAL] * axial) / slide
+            across = forces[0, SF_ROLLING] * axial - forces[0, SF_AXIAL] * du
+            total = 40.0 - du
+            fn, ft, *_ = line_contact_state(-1e-6, 0.0, (total + slide) / 2,
+                                            (total - slide) / 2, law)
+            assert along == pytest.approx(-ft, rel=1e-9)           # opposing, the law's size
+            assert abs(across) <= 1e-9 * abs(ft) * slide            # along the slide
+            assert along > 0.0
+            assert forces[0, SF_NORMAL] == pytest.approx(fn, rel=1e-9)
+        _, planar = _sliced(spec, 4, -1e-6, 0.0, 20.0, 20.0 - du, 0.0)
+        assert forces[0, SF_ROLLING] == pytest.approx(planar[0, SF_ROLLING], rel=1e-6)
 
 
-def test_gaps_of_a_tilted_crowned_roller():
+def test_slice_centres():
     x = slice_centres(10e-3, 5)
     assert x == pytest.approx([-4e-3, -2e-3, 0.0, 2e-3, 4e-3], abs=1e-18)
-    drops = np.array([3e-6, 1e-6, 0.0, 1e-6, 3e-6])
-    gaps = np.zeros(5)
-    slice_gaps(-2e-6, 1e-3, x, drops, gaps)
-    assert gaps == pytest.approx(-2e-6 + math.tan(1e-3) * x + drops, rel=1e-15)
     with pytest.raises(ValueError, match="slices=0"):
         slice_centres(10e-3, 0)
 

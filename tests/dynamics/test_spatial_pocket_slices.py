@@ -111,3 +111,26 @@ def test_a_skewed_roller_opens_one_end_and_closes_the_other(pocket):
     assert facing
     for a, c in facing:
         assert ends[a] * ends[c] < 0.0
+
+
+def test_a_tilted_cage_carries_its_walls_with_it(pocket):
+    """Cage and roller tilted together (about a radial line through the cage's centre):
+    the gaps, the edge weights and the axial places are the untilted ones, the normals
+    turned with the cage."""
+    f, g = pocket, pocket["g"]
+    c, s = math.cos(0.01), math.sin(0.01)
+    tilt = np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
+    for w in range(4):
+        p = _on_flat(f, w, 2e-6) + 0.1e-3 * f["rotation"][:, 2]
+        e = math.cos(1e-3) * f["rotation"][:, 2] + math.sin(1e-3) * f["tangent"]
+        level = _slices(f, w, p, e)
+        tilted = np.zeros_like(level)
+        pocket_slices(CAGE_P, tilt @ f["rotation"], f["axis"], g.pitch_radius,
+                      CAGE_P + tilt @ (p - CAGE_P), tilt @ e, g.roller_radius, f["centres"],
+                      g.wall_normals[w], g.wall_offsets[w], f["segments"],
+                      WALL_SEGMENT_WIDTH * w, tilted)
+        assert tilted[:, PS_GAP] == pytest.approx(level[:, PS_GAP], abs=1e-15)
+        assert tilted[:, PS_EDGE_WEIGHT] == pytest.approx(level[:, PS_EDGE_WEIGHT], abs=1e-12)
+        assert tilted[:, PS_ALONG_Z] == pytest.approx(level[:, PS_ALONG_Z], abs=1e-15)
+        turned = (tilt @ level[:, PS_NORMAL:PS_NORMAL + 3].T).T
+        assert tilted[:, PS_NORMAL:PS_NORMAL + 3] == pytest.approx(turned, abs=1e-12)

@@ -8,19 +8,23 @@ compiled on their own they would each compile the law's long body again.
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
 
 from bearing_mj import DEFAULT_PARAMETERS
 from bearing_mj.contact import line_contact_parameters
-from bearing_mj.contact.roller_slices import (SF_NORMAL, SLICE_FORCE_SIZE, slice_centres,
-                                              slice_gaps, slice_spec, sliced_contact)
+from bearing_mj.contact.roller_slices import (SF_AXIAL, SF_NORMAL, SF_ROLLING, SLICE_FORCE_SIZE,
+                                              slice_centres, slice_gaps, slice_spec,
+                                              sliced_contact)
 from bearing_mj.dynamics.kernel.contacts import inner_race, outer_race
 from bearing_mj.dynamics.kernel_parameters import law_specs
-from bearing_mj.dynamics.spatial.race_slices import (RACE_SLICE_SIZE, RS_AXIAL_SLIDE, RS_GAP,
-                                                     RS_GAP_RATE, RS_U_COUNTER, RS_U_ROLLER,
-                                                     race_slices, ring_wrench, roller_wrench)
+from bearing_mj.dynamics.spatial.race_slices import (RACE_SLICE_SIZE, RS_AXIAL_SLIDE, RS_AXIS,
+                                                     RS_GAP, RS_GAP_RATE, RS_LEVER,
+                                                     RS_RING_LEVER, RS_TANGENT, RS_U_COUNTER,
+                                                     RS_U_ROLLER, race_slices, ring_wrench,
+                                                     roller_wrench)
 from bearing_mj.geometry.derived import derive_geometry
 from bearing_mj.params import load_parameters
 from bearing_mj.thermal.lubricant import film_viscosity
@@ -150,3 +154,78 @@ def test_a_tilted_roller_has_the_slice_gaps_of_its_tilt(bearing):
     assert forces[:, SF_NORMAL][x < 0].sum() > 10 * forces[:, SF_NORMAL][x > 0].sum()
     # the normal forces' lever x_k e: moment x_k F_k (e x n) = x_k F_k y cos(theta)
     assert moment[1] == pytest.approx(math.cos(theta) * (x @ forces[:, SF_NORMAL]), rel=1e-9)
+
+
+def _rotation(vector):
+    """exp([vector]x), the rotation by |vector| about its direction (Rodrigues)."""
+    angle = float(np.linalg.norm(vector))
+    if angle == 0.0:
+        return np.eye(3)
+    k = vector / angle
+    cross = np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
+    return np.eye(3) + math.sin(angle) * cross + (1.0 - math.cos(angle)) * cross @ cross
+
+
+def test_a_moving_tilting_ring_gives_the_rates_its_motion_does(bearing):
+    """Against finite differences of the poses: the gap rate of every slice, and the
+    conjunction's speed along the rolling direction, with the inner ring displaced,
+    tilted, moving and tilting, the roller tilted, skewed and turning."""
+    p, g, specs = bearing
+    r, ri = g.roller_radius, g.inner_raceway_radius
+    x = slice_centres(g.roller_length, 4)
+    c0, v_ring = np.array([2e-6, -5e-6, 1e-6]), np.array([0.01, -0.02, 0.005])
+    a0, tilt_rate = _rotation(np.array([1e-3, -2e-3, 0.0])) @ Z, np.array([0.3, -0.2, 0.0])
+    p0, v = np.array([0.0041, -0.05839, 2e-5]), np.array([23.1, 1.7, 0.01])
+    e0 = _rotation(np.array([1.5e-3, 0.5e-3, 0.0])) @ Z
+    omega = np.array([2.0, -3.0, -4100.0])
+
+    def kinematics(t):
+        ring = (c0 + v_ring * t, _rotation(tilt_rate * t) @ a0, v_ring, tilt_rate, 0.0, ri)
+        roller = (p0 + v * t, _rotation(omega * t) @ e0, v, omega)
+        kin = np.zeros((len(x), RACE_SLICE_SIZE))
+        race_slices(True, *ring, *roller, r, x, np.zeros(len(x)), kin)
+        return kin
+
+    h = 1e-7
+    now, later, earlier = kinematics(0.0), kinematics(h), kinematics(-h)
+    rate = (later[:, RS_GAP] - earlier[:, RS_GAP]) / (2 * h)
+    assert now[:, RS_GAP_RATE] == pytest.approx(rate, rel=1e-6, abs=1e-9)
+    # the conjunction c + q: its velocity along t is v_conj = v_ring(q).t - u_counter (spin 0)
+    for k in range(len(x)):
+        q = now[k, RS_RING_LEVER:RS_RING_LEVER + 3]
+        t = now[k, RS_TANGENT:RS_TANGENT + 3]
+        moved = ((c0 + v_ring * h + later[k, RS_RING_LEVER:RS_RING_LEVER + 3])
+                 - (c0 - v_ring * h + earlier[k, RS_RING_LEVER:RS_RING_LEVER + 3])) / (2 * h)
+        ring_material = v_ring + np.cross(tilt_rate, q)
+        assert ring_material @ t - now[k, RS_U_COUNTER] == pytest.approx(moved @ t, rel=1e-6)
+
+
+def test_the_wrenches_on_roller_and_ring_balance(bearing):
+    """A skewed, tilted roller sliding axially on the moving, tilted inner ring (no
+    rolling force): the forces on roller and ring cancel, and their moments about the
+    roller's and the ring's centres leave only the tangential forces' couple across the
+    film (the roller's contact point against the ring's, a gap apart)."""
+    p, g, specs = bearing
+    spec = specs["law_inner"]
+    spec = replace(spec, rolling_resistance=0)
+    r, ri = g.roller_radius, g.inner_raceway_radius
+    c = np.array([2e-6, -5e-6, 1e-6])
+    axis = _rotation(np.array([1e-3, 0.0, 0.0])) @ Z
+    e = _rotation(np.array([2e-3, 0.0, 1e-3])) @ Z
+    centre = c + (ri + r - 1e-6) * np.array([0.0, -1.0, 0.0])
+    ring = (c, axis, np.array([0.01, 0.0, 0.0]), np.array([0.2, 0.1, 0.0]), RING_SPIN, ri)
+    roller = (centre, e, np.array([23.0, 0.5, 0.1]), -4100.0 * e)
+    kin, forces, (force, moment) = _sliced(True, spec, 8, ring, roller, r)
+    assert abs(kin[:, RS_AXIAL_SLIDE]).min() > 0.0
+    ring_force, ring_moment = ring_wrench(True, kin, forces, ri, spec.radius)
+    scale = np.abs(force).max()
+    assert force + ring_force == pytest.approx(np.zeros(3), abs=1e-12 * scale)
+    couple = np.zeros(3)
+    for k in range(len(kin)):
+        tangential = (forces[k, SF_ROLLING] * kin[k, RS_TANGENT:RS_TANGENT + 3]
+                      + forces[k, SF_AXIAL] * kin[k, RS_AXIS:RS_AXIS + 3])
+        apart = ((centre + kin[k, RS_LEVER:RS_LEVER + 3])
+                 - (c + kin[k, RS_RING_LEVER:RS_RING_LEVER + 3]))
+        couple += np.cross(apart, tangential)
+    total = moment + ring_moment + np.cross(centre - c, force)
+    assert total == pytest.approx(couple, abs=1e-12 * scale * ri)

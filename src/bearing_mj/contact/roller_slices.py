@@ -53,7 +53,6 @@ import numpy as np
 from numba import njit
 
 from ..offsets import field_offsets
-from .line_contact import line_contact_state
 from .line_contact_memo import MEMO_SIZE, line_contact_memo
 from .line_contact_parameters import LineContactSpec
 
@@ -146,33 +145,6 @@ def slice_gaps(middle_gap, tilt, centres, drops, gaps):
         gaps[k] = middle_gap + centres[k] * slope + drops[k]
 
 
-@njit(cache=True)
-def slice_law(gap, gap_rate, u_roller, u_counter, law):
-    """The line-contact law of one slice, compiled once as a function of its own.
-
-    :func:`.line_contact.line_contact_state` is inlined wherever it is called; every
-    slice function calls this one instead, so the law's long body is compiled once for
-    all of them.
-
-    Parameters
-    ----------
-    gap, gap_rate : float
-        The slice's gap (m) and its rate (m/s).
-    u_roller, u_counter : float
-        The surface speeds along the tangent, relative to the conjunction (m/s).
-    law : numpy.ndarray
-        One slice's law (its entries in their layout's units).
-
-    Returns
-    -------
-    tuple
-        The normal and tangential force (N), the dissipated power (W) and the films'
-        rolling force F_R (N).
-    """
-    state = line_contact_state(gap, gap_rate, u_roller, u_counter, law)
-    return state[0], state[1], state[2], state[8]
-
-
 @njit(cache=True, inline="always")
 def slide_speeds(u_roller, u_counter, axial_slide):
     """The surface speeds the law is evaluated at for a slide in two directions.
@@ -224,7 +196,9 @@ def sliced_contact(gaps, gap_rates, u_roller, u_counter, axial_slide, law, force
     """Every slice's lubricated line contact into ``forces``, the law evaluated afresh.
 
     Rows of ``forces`` as :data:`SLICE_FORCE_FIELDS`; each slice's speeds as
-    :func:`slide_speeds`.
+    :func:`slide_speeds`. The law is the planar kernel's own evaluation
+    (:func:`.line_contact_memo.line_contact_memo` with an empty memo, which renews
+    nothing it reads: the compiled law the kernel shares, not another copy of it).
 
     Parameters
     ----------
@@ -246,12 +220,16 @@ def sliced_contact(gaps, gap_rates, u_roller, u_counter, axial_slide, law, force
     -------
     numpy.ndarray
         The sums over the slices, laid out as one row of ``forces`` (N, N, N, N, W); the
-        moments about the roller's middle are ``centres @ forces`` (N m).
+        first moment of the normal forces about the roller's middle is
+        ``centres @ forces[:, SF_NORMAL]`` (N m).
     """
     totals = np.zeros(SLICE_FORCE_SIZE)
+    scratch = np.zeros(MEMO_SIZE)
     for k in range(gaps.shape[0]):
         u_r, u_w, du, slide = slide_speeds(u_roller[k], u_counter[k], axial_slide[k])
-        fn, ft, power, resistance = slice_law(gaps[k], gap_rates[k], u_r, u_w, law)
+        scratch[:] = 0.0   # an empty memo admits nothing: the law evaluated afresh
+        fn, ft, power, _, resistance = line_contact_memo(gaps[k], gap_rates[k], u_r, u_w, law,
+                                                         scratch, 0)
         _record(forces, totals, k, fn, ft, du, slide, axial_slide[k], resistance, power)
     return totals
 

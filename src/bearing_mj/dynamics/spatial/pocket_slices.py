@@ -4,9 +4,9 @@ normal, edge-law weight and conjunction speed ratio (docs/reference/roller_slice
 
 The walls are prisms along the cage's axis: in the cage's frame a wall is the planar
 model's flat with its edge round (``dynamics.kernel.contacts.wall_geometry``), the same
-in every plane across the axis. Slice k's centre s_k = p + x_k e is expressed in pocket
-k's axes (circumferential t, radial r, axial z of the cage, from the pocket's centre on
-the pitch circle), and the planar wall geometry is evaluated there: a skewed roller's
+in every plane across the axis. Slice k's centre s_k = p + x_k e is expressed in its
+pocket's axes (circumferential t, radial r, axial z of the cage, from the pocket's
+centre on the pitch circle), and the planar wall geometry is evaluated there: a skewed roller's
 ends sit at different circumferential places in the pocket, so their gaps differ, which
 is how the walls restrain skew. The roller's section across the cage's axis is taken as
 its circle of radius r (exact for a roller parallel to the cage, r / cos of the tilt
