@@ -133,12 +133,44 @@ def race_slices(inner, centre, axis, ring_velocity, tilt_rate, spin, ring_radius
 
 
 @njit(cache=True)
+def _wrench(inner, on_ring, kin, forces, radius, law_radius):
+    """The force and the moment that the sliced law puts on the roller (``on_ring``
+    False: about its centre) or on the ring (True: about the ring's centre).
+
+    As the planar kernel places them: each slice's normal force along n on the roller of
+    an inner race (-n on the outer), the ring the opposite; each body's surface takes
+    its tangential forces (the ring the opposite of the roller's) and -F_R, at the
+    roller's contact point or the ring's conjunction; and each body's centre line the
+    pressure's tangential part 2 F_R R / (its radius), at the slice's centre or on the
+    ring's axis level with the slice (docs/MODEL.md section 8.3.4).
+    """
+    side = -1.0 if on_ring else 1.0
+    normal = side * (1.0 if inner else -1.0)
+    lever_at = RS_RING_LEVER if on_ring else RS_LEVER
+    centre_at = RS_AXIS_LEVER if on_ring else RS_CENTRE_LEVER
+    force = np.zeros(3)
+    moment = np.zeros(3)
+    for k in range(kin.shape[0]):
+        row, f = kin[k], forces[k]
+        t = row[RS_TANGENT:RS_TANGENT + 3]
+        resistance = f[SF_RESISTANCE]
+        surface = ((normal * f[SF_NORMAL]) * row[RS_NORMAL:RS_NORMAL + 3]
+                   + (side * f[SF_ROLLING] - resistance) * t
+                   + (side * f[SF_AXIAL]) * row[RS_AXIS:RS_AXIS + 3])
+        pressure = (2.0 * resistance * law_radius / radius) * t
+        force += surface + pressure
+        moment += (_cross(row[lever_at:lever_at + 3], surface)
+                   + _cross(row[centre_at:centre_at + 3], pressure))
+    return force, moment
+
+
+@njit(cache=True)
 def roller_wrench(inner, kin, forces, r, law_radius):
     """The force and the moment about its centre that the sliced law puts on the roller.
 
-    As the planar kernel places them: each slice's normal force along n (inner race) or
-    -n (outer), its tangential forces and -F_R on the roller's surface at the contact
-    point, and the pressure's tangential part 2 F_R R / r at the slice's centre
+    Each slice's normal force along n (inner race) or -n (outer), its tangential forces
+    and -F_R on the roller's surface at the contact point, and the pressure's tangential
+    part 2 F_R R / r at the slice's centre, as the planar kernel places them
     (docs/MODEL.md section 8.3.4).
 
     Parameters
@@ -158,32 +190,16 @@ def roller_wrench(inner, kin, forces, r, law_radius):
     tuple of numpy.ndarray
         The force on the roller (N) and its moment about the roller's centre (N m).
     """
-    sense = 1.0 if inner else -1.0
-    force = np.zeros(3)
-    moment = np.zeros(3)
-    for k in range(kin.shape[0]):
-        row, f = kin[k], forces[k]
-        n = row[RS_NORMAL:RS_NORMAL + 3]
-        t = row[RS_TANGENT:RS_TANGENT + 3]
-        a = row[RS_AXIS:RS_AXIS + 3]
-        resistance = f[SF_RESISTANCE]
-        surface = (sense * f[SF_NORMAL]) * n + (f[SF_ROLLING] - resistance) * t + f[SF_AXIAL] * a
-        pressure = (2.0 * resistance * law_radius / r) * t
-        force += surface + pressure
-        moment += (_cross(row[RS_LEVER:RS_LEVER + 3], surface)
-                   + _cross(row[RS_CENTRE_LEVER:RS_CENTRE_LEVER + 3], pressure))
-    return force, moment
+    return _wrench(inner, False, kin, forces, r, law_radius)
 
 
 @njit(cache=True)
 def ring_wrench(inner, kin, forces, ring_radius, law_radius):
     """The force and the moment about its centre that the sliced law puts on the ring.
 
-    As the planar kernel places them: each slice's normal force along -n (inner race) or
-    +n (outer), minus its tangential forces and -F_R on the ring's surface at the
-    conjunction, and the pressure's tangential part 2 F_R R / R_ring on the ring's axis
-    level with the slice. The power the imposed spin takes from the drive is then
-    -spin (moment . a).
+    The roller's forces reversed at the ring's conjunction, -F_R on its surface, and the
+    pressure's tangential part 2 F_R R / R_ring on its axis level with the slice. The
+    power the imposed spin takes from the drive is then -spin (moment . a).
 
     Parameters
     ----------
@@ -202,18 +218,4 @@ def ring_wrench(inner, kin, forces, ring_radius, law_radius):
     tuple of numpy.ndarray
         The force on the ring (N) and its moment about the ring's centre (N m).
     """
-    sense = 1.0 if inner else -1.0
-    force = np.zeros(3)
-    moment = np.zeros(3)
-    for k in range(kin.shape[0]):
-        row, f = kin[k], forces[k]
-        n = row[RS_NORMAL:RS_NORMAL + 3]
-        t = row[RS_TANGENT:RS_TANGENT + 3]
-        a = row[RS_AXIS:RS_AXIS + 3]
-        resistance = f[SF_RESISTANCE]
-        surface = (-sense * f[SF_NORMAL]) * n - (f[SF_ROLLING] + resistance) * t - f[SF_AXIAL] * a
-        pressure = (2.0 * resistance * law_radius / ring_radius) * t
-        force += surface + pressure
-        moment += (_cross(row[RS_RING_LEVER:RS_RING_LEVER + 3], surface)
-                   + _cross(row[RS_AXIS_LEVER:RS_AXIS_LEVER + 3], pressure))
-    return force, moment
+    return _wrench(inner, True, kin, forces, ring_radius, law_radius)
