@@ -1,10 +1,16 @@
 """Shared fixtures: the default parameter set, edited copies of its TOML file, sweep files;
 and the order the two test processes compile in (the install's tests first, the checkout's
-kernel compiled by one process while the others wait for it)."""
+kernel compiled by one process while the others wait for it).
+
+A suite started in the background by a shell without job control (``scripts/test.sh &``)
+inherits SIGINT ignored, and so would every command the interrupt tests start: Python's
+own Ctrl-C handler is put back, so that those tests test the code, not how the suite
+was launched."""
 
 from __future__ import annotations
 
 import fcntl
+import signal
 import tomllib
 from pathlib import Path
 from typing import Any
@@ -17,6 +23,9 @@ from bearing_mj.params import BearingParameters, load_parameters
 
 from tests.helpers import DELETE, edited_table
 from tests.installed import install, kernel_run
+
+if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
+    signal.signal(signal.SIGINT, signal.default_int_handler)
 
 
 @pytest.fixture(scope="session")
