@@ -191,6 +191,22 @@ def _record(forces, totals, k, fn, ft, du, slide, axial_slide, resistance, power
         totals[j] += forces[k, j]
 
 
+@njit(cache=True, inline="always")
+def _slices(gaps, gap_rates, u_roller, u_counter, axial_slide, law, memo, fresh, forces):
+    """Every slice through the planar kernel's memoised law: ``fresh``, one empty memo
+    (which admits nothing) for every slice; otherwise slice k's own memo at
+    k * MEMO_SIZE. Returns the sums over the slices."""
+    totals = np.zeros(SLICE_FORCE_SIZE)
+    for k in range(gaps.shape[0]):
+        u_r, u_w, du, slide = slide_speeds(u_roller[k], u_counter[k], axial_slide[k])
+        if fresh:
+            memo[:] = 0.0
+        fn, ft, power, _, resistance = line_contact_memo(gaps[k], gap_rates[k], u_r, u_w, law,
+                                                         memo, 0 if fresh else k * MEMO_SIZE)
+        _record(forces, totals, k, fn, ft, du, slide, axial_slide[k], resistance, power)
+    return totals
+
+
 @njit(cache=True)
 def sliced_contact(gaps, gap_rates, u_roller, u_counter, axial_slide, law, forces):
     """Every slice's lubricated line contact into ``forces``, the law evaluated afresh.
@@ -223,15 +239,8 @@ def sliced_contact(gaps, gap_rates, u_roller, u_counter, axial_slide, law, force
         first moment of the normal forces about the roller's middle is
         ``centres @ forces[:, SF_NORMAL]`` (N m).
     """
-    totals = np.zeros(SLICE_FORCE_SIZE)
-    scratch = np.zeros(MEMO_SIZE)
-    for k in range(gaps.shape[0]):
-        u_r, u_w, du, slide = slide_speeds(u_roller[k], u_counter[k], axial_slide[k])
-        scratch[:] = 0.0   # an empty memo admits nothing: the law evaluated afresh
-        fn, ft, power, _, resistance = line_contact_memo(gaps[k], gap_rates[k], u_r, u_w, law,
-                                                         scratch, 0)
-        _record(forces, totals, k, fn, ft, du, slide, axial_slide[k], resistance, power)
-    return totals
+    return _slices(gaps, gap_rates, u_roller, u_counter, axial_slide, law,
+                   np.zeros(MEMO_SIZE), True, forces)
 
 
 @njit(cache=True)
@@ -267,10 +276,5 @@ def sliced_contact_memo(gaps, gap_rates, u_roller, u_counter, axial_slide, law, 
         The sums over the slices, laid out as one row of ``forces`` (N, the power W: its
         columns' units).
     """
-    totals = np.zeros(SLICE_FORCE_SIZE)
-    for k in range(gaps.shape[0]):
-        u_r, u_w, du, slide = slide_speeds(u_roller[k], u_counter[k], axial_slide[k])
-        fn, ft, power, _, resistance = line_contact_memo(gaps[k], gap_rates[k], u_r, u_w, law,
-                                                         memo, k * MEMO_SIZE)
-        _record(forces, totals, k, fn, ft, du, slide, axial_slide[k], resistance, power)
-    return totals
+    return _slices(gaps, gap_rates, u_roller, u_counter, axial_slide, law, memo, False,
+                   forces)
