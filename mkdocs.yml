@@ -74,6 +74,7 @@ nav:
       - Drag: reference/drag.md
       - Pocket walls: reference/pocket_walls.md
       - Roller slices: reference/roller_slices.md
+      - Roller ends: reference/roller_ends.md
       - Step kernel: reference/kernel.md
       - Kernel arrays: reference/kernel_layout.md
       - Quasi-static analyses: reference/quasistatic.md
