@@ -229,3 +229,44 @@ def test_the_wrenches_on_roller_and_ring_balance(bearing):
         couple += np.cross(apart, tangential)
     total = moment + ring_moment + np.cross(centre - c, force)
     assert total == pytest.approx(couple, abs=1e-12 * scale * ri)
+
+
+@pytest.mark.parametrize("inner", [True, False])
+def test_the_kernels_race_contact_is_the_slices_wrenches(bearing, inner):
+    """The kernel's race contact (kinematics in registers, the law slice by slice with its
+    memos) against race_slices, the sliced law and the two wrenches, for a skewed and
+    tilted roller with a moving, tilted inner ring and a crown."""
+    from bearing_mj.dynamics.spatial.roller_contacts import race_contact
+    p, g, specs = bearing
+    spec = specs["law_inner" if inner else "law_outer"]
+    slices, r = 8, g.roller_radius
+    x = slice_centres(spec.length, slices)
+    drops = 1e-7 * (x / x.max()) ** 2
+    law = line_contact_parameters(slice_spec(spec, slices))
+    axis = np.array([1e-3, -2e-3, 1.0]) / np.linalg.norm([1e-3, -2e-3, 1.0])
+    e = np.array([3e-3, 2e-3, 1.0]) / np.linalg.norm([3e-3, 2e-3, 1.0])
+    radius = g.inner_raceway_radius if inner else g.outer_raceway_radius
+    ux, uy = np.array(ROLLER_XY) / math.hypot(*ROLLER_XY)
+    centre = radius + (r - 0.2e-6 if inner else -r + 0.2e-6)
+    pos = np.array([centre * ux, centre * uy, 2e-5])
+    ring = ((np.array([*RING_XY, 1e-6]), axis, np.array([*RING_V, 0.001]),
+             np.array([0.3, -0.2, 0.0])) if inner else (ZERO, Z, ZERO, ZERO))
+    spin = RING_SPIN if inner else 0.0
+    roller = (pos, e, np.array([*ROLLER_V, 0.05]), ROLLER_SPIN * e + np.array([4.0, -3.0, 0.0]))
+    kin = np.zeros((slices, RACE_SLICE_SIZE))
+    race_slices(inner, *ring, spin, radius, *roller, r, x, drops, kin)
+    forces = np.zeros((slices, SLICE_FORCE_SIZE))
+    sliced_contact(kin[:, RS_GAP].copy(), kin[:, RS_GAP_RATE].copy(), kin[:, RS_U_ROLLER].copy(),
+                   kin[:, RS_U_COUNTER].copy(), kin[:, RS_AXIAL_SLIDE].copy(), law, forces)
+    expected = np.concatenate([*roller_wrench(inner, kin, forces, r, spec.radius),
+                               *ring_wrench(inner, kin, forces, radius, spec.radius)])
+    on_roller, on_ring = np.zeros(6), np.zeros(6)
+    normal, smallest, *_ = race_contact(
+        inner, tuple(tuple(float(c) for c in a) for a in ring), spin, radius,
+        tuple(tuple(float(c) for c in a) for a in roller), r, x, drops, law,
+        np.zeros(slices * 64), on_roller, on_ring)
+    got = np.concatenate([on_roller, on_ring])
+    assert normal == pytest.approx(forces[:, SF_NORMAL].sum(), rel=1e-12)
+    assert normal > 0.0
+    assert smallest == pytest.approx(kin[:, RS_GAP].min(), rel=1e-12)
+    assert np.abs(got - expected).max() < 1e-12 * np.abs(expected).max()

@@ -3,7 +3,7 @@
 MuJoCo calls the control callback with raw ``const mjModel*`` and ``mjData*``. A numba
 ``cfunc`` can read their fields if it knows where they lie in the structs: the word
 offsets of the pointers ``qpos``, ``qvel``, ``qfrc_applied``, ``userdata``, of the double
-``time`` and of the sizes ``nq`` and ``nuserdata``. They are computed from the struct
+``time`` and of the sizes ``nq``, ``nv`` and ``nuserdata``. They are computed from the struct
 declarations that ``mujoco.introspect`` carries for this MuJoCo build (C layout rules:
 each field at the next multiple of its alignment), never hard-coded, and checked on the
 live data before every run (:func:`check_layout`): the pointers must be numpy's
@@ -81,8 +81,8 @@ class StructLayout:
         Word offsets of those pointers (and of the time) in mjData.
     data_words : int
         sizeof(mjData) / 8.
-    model_nq, model_nuserdata : int
-        Word offsets of nq and nuserdata in mjModel.
+    model_nq, model_nv, model_nuserdata : int
+        Word offsets of nq, nv and nuserdata in mjModel.
     model_words : int
         Words of mjModel the callback may read (through nuserdata).
     """
@@ -94,6 +94,7 @@ class StructLayout:
     data_time: int
     data_words: int
     model_nq: int
+    model_nv: int
     model_nuserdata: int
     model_words: int
 
@@ -158,7 +159,7 @@ def struct_layout() -> StructLayout:
         data_qfrc_applied=word(data, "qfrc_applied", "mjData"),
         data_userdata=word(data, "userdata", "mjData"), data_time=word(data, "time", "mjData"),
         data_words=data_size // 8, model_nq=word(model, "nq", "mjModel"),
-        model_nuserdata=nuserdata, model_words=nuserdata + 1)
+        model_nv=word(model, "nv", "mjModel"), model_nuserdata=nuserdata, model_words=nuserdata + 1)
 
 
 def _word(address: int, index: int) -> int:
@@ -204,9 +205,10 @@ def check_layout(model: mujoco.MjModel, data: mujoco.MjData) -> StructLayout:
         data.time = saved
     if not time_ok:
         raise LayoutError(f"unknown MuJoCo {mujoco.__version__} layout: mjData.time")
-    if _word(m, layout.model_nq) != model.nq or _word(m, layout.model_nuserdata) != model.nuserdata:
-        raise LayoutError(f"unknown MuJoCo {mujoco.__version__} layout: mjModel.nq or "
-                          "mjModel.nuserdata")
+    if (_word(m, layout.model_nq) != model.nq or _word(m, layout.model_nv) != model.nv
+            or _word(m, layout.model_nuserdata) != model.nuserdata):
+        raise LayoutError(f"unknown MuJoCo {mujoco.__version__} layout: mjModel.nq, nv or "
+                          "nuserdata")
     return layout
 
 
@@ -271,7 +273,7 @@ def make_callback(kernel):
     layout = struct_layout()
     qpos_w, qvel_w, qfrc_w = layout.data_qpos, layout.data_qvel, layout.data_qfrc_applied
     user_w, time_w = layout.data_userdata, layout.data_time
-    nq_w, nuser_w = layout.model_nq, layout.model_nuserdata
+    nq_w, nv_w, nuser_w = layout.model_nq, layout.model_nv, layout.model_nuserdata
     data_words, model_words = layout.data_words, layout.model_words
 
     @cfunc(types.void(types.voidptr, types.voidptr))
@@ -287,8 +289,9 @@ def make_callback(kernel):
         params = carray(address_as_pointer(user[1]), (user[2],), dtype=np.float64)
         state = carray(address_as_pointer(user[3]), (user[4],), dtype=np.float64)
         qpos = carray(address_as_pointer(dw[qpos_w]), (nq,), dtype=np.float64)
-        qvel = carray(address_as_pointer(dw[qvel_w]), (nq,), dtype=np.float64)
-        qfrc = carray(address_as_pointer(dw[qfrc_w]), (nq,), dtype=np.float64)
+        nv = mw[nv_w]
+        qvel = carray(address_as_pointer(dw[qvel_w]), (nv,), dtype=np.float64)
+        qfrc = carray(address_as_pointer(dw[qfrc_w]), (nv,), dtype=np.float64)
         time = carray(d, (data_words,), dtype=np.float64)[time_w]
         kernel(time, qpos, qvel, qfrc, params, state)
 

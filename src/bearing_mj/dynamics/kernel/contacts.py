@@ -152,6 +152,50 @@ def wall_speeds(vx, vy, wk, r, xc, yc, vxc, vyc, wc, nx, ny, cx, cy, kappa):
 
 
 @njit(inline="always")
+def wall_law(gap, gap_rate, u_r, u_w, phi, r, law_flat, law_edge, state, at_flat, at_edge,
+             at_plastic, yield_approach):
+    """A pocket wall's law at its gap: the flat's (phi = 0), the edge round's at the gap
+    plus its permanent set (phi = 1) or their blend, through the memos at ``at_flat`` and
+    ``at_edge`` (docs/MODEL.md section 3.1).
+
+    Returns the normal force, the tangential force, the regime, the rolling force F_R
+    and the pressure's tangential part at the roller centre over the roller radius r,
+    2 F_R R / r (the flat wall's R, the edge round's R, blended).
+    """
+    c_roller = 0.0
+    regime = 0
+    dent = 0.0   # the edge round's permanent set
+    if phi > 0.0:
+        dent = edge_permanent_set(-gap, state, at_plastic, yield_approach)
+    if 0.0 < phi < 1.0 and dent == 0.0:   # the blend at one gap (starved factors shared)
+        flat, edge = line_contact_memo_pair(gap, gap_rate, u_r, u_w, law_flat, law_edge,
+                                            state, at_flat, at_edge)
+    elif 0.0 < phi < 1.0:
+        flat = line_contact_memo(gap, gap_rate, u_r, u_w, law_flat, state, at_flat)
+        edge = line_contact_memo(gap + dent, gap_rate, u_r, u_w, law_edge, state, at_edge)
+    elif phi < 1.0:
+        flat = line_contact_memo(gap, gap_rate, u_r, u_w, law_flat, state, at_flat)
+        edge = (0.0, 0.0, 0.0, 0, 0.0)
+    else:
+        flat = (0.0, 0.0, 0.0, 0, 0.0)
+        edge = line_contact_memo(gap + dent, gap_rate, u_r, u_w, law_edge, state, at_edge)
+    fn, ft, f_roll = 0.0, 0.0, 0.0
+    if phi < 1.0:
+        fn, ft, _, regime, f_roll = flat
+        c_roller = 2.0 * f_roll * (1.0 - phi) * law_flat[LAW_RADIUS] / r
+        f_roll *= 1.0 - phi
+    if phi > 0.0:
+        fe, te, _, regime_e, fe_roll = edge
+        fn += phi * (fe - fn)
+        ft += phi * (te - ft)
+        f_roll += phi * fe_roll
+        c_roller += 2.0 * phi * fe_roll * law_edge[LAW_RADIUS] / r
+        if phi >= 0.5:
+            regime = regime_e
+    return fn, ft, regime, f_roll, c_roller
+
+
+@njit(inline="always")
 def pocket_wall(x, y, vx, vy, wk, r, xc, yc, vxc, vyc, wc, qx, qy, rx, ry, gap, law_flat,
                  law_edge, phi, kappa, mt, mr, state, at_flat, at_edge, at_plastic,
                  yield_approach):
@@ -180,38 +224,9 @@ def pocket_wall(x, y, vx, vy, wk, r, xc, yc, vxc, vyc, wc, qx, qy, rx, ry, gap, 
     u_r, u_w, gap_rate = wall_speeds(vx, vy, wk, r, xc, yc, vxc, vyc, wc, nx, ny, cx, cy,
                                       kappa)
     du = u_r - u_w
-    fn = 0.0
-    ft = 0.0
-    f_roll = 0.0
-    c_roller = 0.0   # the pressure's tangential part at the roller centre, 2 F_R R/r
-    regime = 0
-    dent = 0.0   # the edge round's permanent set
-    if phi > 0.0:
-        dent = edge_permanent_set(-gap, state, at_plastic, yield_approach)
-    if 0.0 < phi < 1.0 and dent == 0.0:   # the blend at one gap (starved factors shared)
-        flat, edge = line_contact_memo_pair(gap, gap_rate, u_r, u_w, law_flat, law_edge,
-                                            state, at_flat, at_edge)
-    elif 0.0 < phi < 1.0:
-        flat = line_contact_memo(gap, gap_rate, u_r, u_w, law_flat, state, at_flat)
-        edge = line_contact_memo(gap + dent, gap_rate, u_r, u_w, law_edge, state, at_edge)
-    elif phi < 1.0:
-        flat = line_contact_memo(gap, gap_rate, u_r, u_w, law_flat, state, at_flat)
-        edge = (0.0, 0.0, 0.0, 0, 0.0)
-    else:
-        flat = (0.0, 0.0, 0.0, 0, 0.0)
-        edge = line_contact_memo(gap + dent, gap_rate, u_r, u_w, law_edge, state, at_edge)
-    if phi < 1.0:
-        fn, ft, _, regime, f_roll = flat
-        c_roller = 2.0 * f_roll * (1.0 - phi) * law_flat[LAW_RADIUS] / r
-        f_roll *= 1.0 - phi
-    if phi > 0.0:
-        fe, te, _, regime_e, fe_roll = edge
-        fn += phi * (fe - fn)
-        ft += phi * (te - ft)
-        f_roll += phi * fe_roll
-        c_roller += 2.0 * phi * fe_roll * law_edge[LAW_RADIUS] / r
-        if phi >= 0.5:
-            regime = regime_e
+    fn, ft, regime, f_roll, c_roller = wall_law(gap, gap_rate, u_r, u_w, phi, r, law_flat,
+                                                law_edge, state, at_flat, at_edge,
+                                                at_plastic, yield_approach)
     # roller: -fn n + (ft - F_R + 2 F_R R/r) T, the cage the opposite at the contact point
     t_roller = ft - f_roll + c_roller
     dv_t = du - wk * r        # roller centre less the cage material at the contact, along T
