@@ -20,7 +20,13 @@ docs/reference/coupling.md): its status, dynamics runs (the uncoupled one includ
 simulated time of all its runs and wall time (``coupled_status``,
 ``coupled_dynamics_runs``, ``coupled_simulated_s``, ``coupled_wall_s``; the wall time
 scales with the machine's load, the runs and simulated time do not; ``--no-couple``
-skips it). Last line: JSON.
+skips it). Then the spatial kernel (docs/reference/kernel.md, "The spatial kernel") from
+the settled planar state, its full step at the converged 24 slices per roller and at 8
+against the planar full step measured in the same run (``spatial_step_ratio``, the goal
+3.0, and ``spatial_step_ratio_8_slices``; ``--no-spatial`` skips it). The spatial
+coupled point's keys (``spatial_coupled_dynamics_runs``, ``spatial_coupled_simulated_s``,
+``spatial_coupled_wall_s``) are null: the coupling does not run the spatial model.
+Last line: JSON.
 """
 
 from __future__ import annotations
@@ -36,6 +42,7 @@ from bearing_mj import DEFAULT_PARAMETERS
 from bearing_mj.coupling import couple
 from bearing_mj.dynamics import Simulation
 from bearing_mj.dynamics.reference import reference_trajectory
+from bearing_mj.dynamics.spatial.run import SpatialRun
 from bearing_mj.params import load_parameters
 
 
@@ -48,6 +55,38 @@ def per_step_us(run, steps: int, repeats: int = 3) -> float:
     return best / steps * 1e6
 
 
+def coupled_point(params) -> dict:
+    """The coupled point at the default operating point: its status, runs, simulated and
+    wall time."""
+    t = time.perf_counter()
+    solved = couple(params)
+    wall = time.perf_counter() - t
+    print(f"  coupled point: {solved.status}, {solved.dynamics_runs} dynamics runs, "
+          f"{solved.thermal['simulated_time_s']:.3f} s simulated, {wall:.0f} s wall")
+    return {"coupled_status": solved.status, "coupled_dynamics_runs": solved.dynamics_runs,
+            "coupled_simulated_s": round(solved.thermal["simulated_time_s"], 4),
+            "coupled_wall_s": round(wall, 1)}
+
+
+def spatial_step(sim, steps: int) -> dict:
+    """The spatial kernel's full step from the planar run's present state, at 24 and 8
+    slices per roller, against the planar full step measured right after."""
+    costs = {}
+    for slices in (24, 8):
+        run = SpatialRun(sim, slices=slices)
+        run.step(50)  # compile (or load the cache), and leave the start
+        costs[slices] = per_step_us(run.step, steps)
+    planar = per_step_us(sim.step, steps)
+    for slices, cost in costs.items():
+        print(f"  spatial kernel, {slices:2d} slices per roller: {cost:8.2f} us per step, "
+              f"{cost / planar:5.1f} x the planar full step ({planar:.2f} us)")
+    return {"spatial_step_us": round(costs[24], 2), "planar_step_us": round(planar, 3),
+            "spatial_step_ratio": round(costs[24] / planar, 2),
+            "spatial_step_ratio_8_slices": round(costs[8] / planar, 2),
+            "spatial_coupled_dynamics_runs": None, "spatial_coupled_simulated_s": None,
+            "spatial_coupled_wall_s": None}
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--steps", type=int, default=2000)
@@ -55,6 +94,8 @@ def main() -> None:
                         help="simulated time before the settled measurement (s)")
     parser.add_argument("--no-couple", action="store_true",
                         help="skip the coupled point (several dynamics runs)")
+    parser.add_argument("--no-spatial", action="store_true",
+                        help="skip the spatial kernel's step")
     args = parser.parse_args()
     params = load_parameters(DEFAULT_PARAMETERS)
     sim = Simulation(params)
@@ -104,17 +145,8 @@ def main() -> None:
         costs[z] = per_step_us(s.step, args.steps // 2)
         print(f"  {z:3d} rollers (D 5 mm, straight pockets): {costs[z]:8.2f} us per step, "
               f"{costs[z] / z:6.2f} us per roller")
-    coupled = {}
-    if not args.no_couple:
-        t = time.perf_counter()
-        solved = couple(params)
-        wall = time.perf_counter() - t
-        coupled = {"coupled_status": solved.status,
-                   "coupled_dynamics_runs": solved.dynamics_runs,
-                   "coupled_simulated_s": round(solved.thermal["simulated_time_s"], 4),
-                   "coupled_wall_s": round(wall, 1)}
-        print(f"  coupled point: {solved.status}, {solved.dynamics_runs} dynamics runs, "
-              f"{solved.thermal['simulated_time_s']:.3f} s simulated, {wall:.0f} s wall")
+    coupled = {} if args.no_couple else coupled_point(params)
+    spatial = {} if args.no_spatial else spatial_step(sim, args.steps // 4)
     print(json.dumps({"full_step_us": round(full, 3), "bare_step_us": round(bare, 3),
                       "ratio": round(full / bare, 3),
                       "ratio_cold_start": round(cold_full / cold_bare, 3),
@@ -124,7 +156,7 @@ def main() -> None:
                       "settle_time_s": (round(result.settle_time_s, 4)
                                         if result.settle_time_s is not None else None),
                       "per_roller_step_us": {str(z): round(c, 3) for z, c in costs.items()},
-                      **coupled}))
+                      **coupled, **spatial}))
 
 
 if __name__ == "__main__":

@@ -33,4 +33,5 @@ vectors          3-vectors as tuples for the kernel's registers
 step             spatial_forces, the kernel: per roller its contacts and drag; the
                  cage's land and windage; the load; the planar accounting
 run              SpatialRun: the spatial model beside a planar run, its arrays and start
+reference        an independent integration of the spatial model (scipy's DOP853)
 """
