@@ -141,3 +141,20 @@ def test_a_skewed_roller_turns_further_until_its_walls_hold_it(planar):
     assert grown > 3 * seed                   # grown, the same way, in 1 ms
     assert abs(held) < 0.1                    # held by the walls
     assert run.state[L.S_DIVERGED] == 0.0
+
+
+def test_a_misalignment_stays_imposed_and_the_attitudes_read_the_axes(planar):
+    """The ring's tilt is held where the run puts it; a roller's seeded skew reads back
+    as its skew, with no tilt, and every roller starts in the bearing's middle plane."""
+    run = SpatialRun(planar, slices=8, misalignment=1e-3)
+    tilt_x = run.model.joint(f"{names.INNER_RING}_tilt_x").qposadr[0]
+    skew, tilt, axial, cage_tilt = run.attitudes()
+    assert np.abs(skew).max() < 1e-12 and np.abs(tilt).max() < 1e-12
+    assert np.abs(axial).max() == 0.0 and cage_tilt < 1e-12
+    _skewed(run, 3, 2e-3)
+    skew, tilt, _, _ = run.attitudes()
+    assert skew[3] == pytest.approx(-2e-3, rel=1e-9)
+    assert abs(tilt[3]) < 1e-12
+    run.step(200)
+    assert run.data.qpos[tilt_x] == 1e-3
+    assert run.state[L.S_DIVERGED] == 0.0

@@ -150,9 +150,13 @@ class SpatialRun:
         Lock skew, tilt and axial motion (the kernel's test switch).
     crowned : bool
         The rollers' crown from the parameter set; False: straight rollers.
+    misalignment : float
+        The inner ring's tilt about the x axis, across the radial load (rad); the ring's
+        tilts take no force, so it stays imposed.
     """
 
-    def __init__(self, planar, *, slices: int, locked: bool = False, crowned: bool = True):
+    def __init__(self, planar, *, slices: int, locked: bool = False, crowned: bool = True,
+                 misalignment: float = 0.0):
         self.params, self.geometry = planar.params, planar.geometry
         self.model = build_model(self.params, motion="spatial").model
         self.model.opt.timestep = planar.model.opt.timestep
@@ -170,6 +174,7 @@ class SpatialRun:
                                                              start.qvel, self.origins)
         self.data.time = start.time
         self.state[L.S_MIXTURE_SPEED] = planar.state[L.S_MIXTURE_SPEED]
+        self.data.qpos[self.model.joint(f"{names.INNER_RING}_tilt_x").qposadr[0]] = misalignment
 
     def step(self, steps: int) -> None:
         """Advance ``steps`` steps under the spatial kernel."""
@@ -205,6 +210,24 @@ class SpatialRun:
             pv[j:j + 2] = vel[:2]
             pv[j + 2] = omega @ rotation[:, 2]
         return pq, pv
+
+    def attitudes(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
+        """Every roller's skew (its axis turned towards the circumferential direction) and
+        tilt (towards the radial one) (rad), its axial position (m), and the cage's tilt,
+        its axis against the bearing's (rad)."""
+        q, v = self.data.qpos, self.data.qvel
+        skew, tilt, axial = (np.zeros(self.roller_count) for _ in range(3))
+        for k in range(self.roller_count):
+            joint = self.model.joint(f"{names.roller(k)}_free")
+            p, rotation, _, _ = free_body(q, v, joint.qposadr[0], joint.dofadr[0])
+            radial = np.array([p[0], p[1], 0.0]) / math.hypot(p[0], p[1])
+            e = rotation[:, 2]
+            skew[k] = math.asin(e @ np.array([-radial[1], radial[0], 0.0]))
+            tilt[k] = math.asin(e @ radial)
+            axial[k] = p[2]
+        joint = self.model.joint(f"{names.CAGE}_free")
+        _, rotation, _, _ = free_body(q, v, joint.qposadr[0], joint.dofadr[0])
+        return skew, tilt, axial, math.acos(min(1.0, rotation[2, 2]))
 
     def energies(self) -> np.ndarray:
         """Energy of every source (layout.SOURCES) over the steps taken so far (J)."""
