@@ -98,6 +98,7 @@ nav:
       - Uncertainty: validation/uncertainty.md
       - Time-step convergence: validation/timestep_convergence.md
       - Slices per roller: validation/slice_convergence.md
+      - Roller skew, spatial: validation/spatial_skew.md
   - Performance: performance.md
   - Developer guide: developer.md
   - Changelog: changelog.md
