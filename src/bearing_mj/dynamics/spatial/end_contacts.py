@@ -51,8 +51,9 @@ def face_reach(centre, face_x, face_y, origin, normal, offset, r):
 @njit(cache=True)
 def end_face(centre, face_x, face_y, points, area, roller, plane, band, counter, law,
              on_roller, on_counter):
-    """One end face on one counter-face: the points' forces added to the roller's and
-    the counter-body's wrenches.
+    """One end face on one counter-face, its points' forces added to both wrenches.
+
+    The roller's and the counter-body's wrenches take them.
 
     Parameters
     ----------
@@ -74,7 +75,8 @@ def end_face(centre, face_x, face_y, points, area, roller, plane, band, counter,
     law : tuple of float
         The foundation modulus k (N/m^3), Hunt-Crossley c_H (s/m), mu (-), v_0 (m/s).
     on_roller, on_counter : numpy.ndarray
-        The wrenches (N, N m) about the roller's and the counter-body's centres, added to.
+        The wrenches about the roller's and the counter-body's centres, added to
+        (force, then moment: N and N m, the wrench's units).
 
     Returns
     -------

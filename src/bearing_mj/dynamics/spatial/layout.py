@@ -157,8 +157,9 @@ def slice_state_at(start, slices, k, field):
 
 
 def slice_state_size(roller_count: int, slices: int) -> int:
-    """Entries of the spatial state: its header and ``roller_count`` rollers' ``slices``
-    slices.
+    """Entries of the spatial state.
+
+    Its header and ``roller_count`` rollers' ``slices`` slices.
 
     Parameters
     ----------

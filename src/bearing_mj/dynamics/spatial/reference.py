@@ -63,8 +63,9 @@ def _scratch_state(run) -> np.ndarray:
 
 def spatial_reference_trajectory(run, duration: float, samples: int, rtol: float = 1e-10,
                                  atol: float = 1e-13):
-    """Integrate the spatial run ``run`` from its present state for ``duration`` with
-    scipy's DOP853; ``run`` is not advanced.
+    """Integrate the spatial run from its present state with scipy's DOP853.
+
+    ``run`` is not advanced.
 
     Parameters
     ----------
@@ -82,8 +83,9 @@ def spatial_reference_trajectory(run, duration: float, samples: int, rtol: float
     t : numpy.ndarray
         The output times (s).
     qpos, qvel : numpy.ndarray
-        (samples, nq) and (samples, nv): MuJoCo's coordinates (m, unit quaternions, rad)
-        and velocities (m/s, rad/s; a free body's angular velocity in its own frame).
+        (samples, nq) and (samples, nv): MuJoCo's coordinates, with unit quaternions,
+        and velocities, a free body's angular velocity in its own frame (the joints'
+        units).
 
     Raises
     ------

@@ -58,11 +58,11 @@ def _race_slice(sense, ring, spin, radius, roller, r, x, drop):
 @njit(cache=True)
 def race_contact(inner, ring, spin, radius, roller, r, centres, drops, law, memo,
                  on_roller, on_ring):
-    """One roller on one race, in slices: the forces added to the roller's and the
-    ring's wrenches (the sliced law of ``contact.roller_slices`` on the kinematics of
-    ``race_slices``, its forces placed as ``race_slices.roller_wrench`` and
-    ``ring_wrench`` place them; tests/dynamics/test_spatial_kernel.py checks the two
-    against each other).
+    """One roller on one race, in slices, its forces added to roller's and ring's wrenches.
+
+    The sliced law of ``contact.roller_slices`` on the kinematics of ``race_slices``, its
+    forces placed as ``race_slices.roller_wrench`` and ``ring_wrench`` place them
+    (tests/dynamics/test_spatial_race_slices.py checks the two against each other).
 
     Parameters
     ----------
@@ -85,7 +85,7 @@ def race_contact(inner, ring, spin, radius, roller, r, centres, drops, law, memo
     memo : numpy.ndarray
         The slices' memos, n of them (their units), renewed in place.
     on_roller, on_ring : numpy.ndarray
-        The roller's and the ring's wrenches (N, N m), added to.
+        The roller's and the ring's wrenches, added to (N and N m, the wrench's units).
 
     Returns
     -------
@@ -144,16 +144,13 @@ def _pocket_axes(cage, axis_in_cage, pitch):
 @njit(cache=True)
 def wall_contact(w, cage, roller, r, centres, pocket, params, seg_at, laws, state, at,
                  on_roller, on_cage):
-    """One roller on one wall of its pocket, slice by slice: the forces added to the
-    roller's and the cage's wrenches.
+    """One roller on one wall of its pocket, slice by slice, into both wrenches.
 
-    Each slice's centre in its pocket's axes and the planar wall geometry there
-    (``pocket_slices``, here in registers), its law and forces by
-    :func:`.wall_slices.wall_slice`. Where finite the gap is 1-Lipschitz in the slice's
-    place (a distance to a flat or a round), which moves across the cage's axis by
-    |x| |e x a| at most: the wall is out of the film's reach, and skipped, if the
-    middle's gap less that is (an infinite gap at the middle, beyond the vertex or the
-    round's reach, bounds nothing: every slice is evaluated).
+    Each slice's centre in its pocket's axes, the planar wall geometry there, its law
+    and forces by :func:`.wall_slices.wall_slice`. The finite gap is 1-Lipschitz in the
+    slice's place, which moves across the cage's axis by |x| |e x a| at most: the wall
+    is skipped if the middle's gap less that is beyond the film's reach (an infinite
+    middle gap bounds nothing: every slice is evaluated).
 
     Parameters
     ----------
@@ -171,19 +168,17 @@ def wall_contact(w, cage, roller, r, centres, pocket, params, seg_at, laws, stat
         The pocket's radial direction in the cage (-), the pitch radius (m), the wall's
         normal (m_t, m_r) (-) and its plane offset (m).
     params : numpy.ndarray
-        The kernel's parameter array (its layout's units); the walls' segment block at
-        ``seg_at``.
+        The kernel's parameter array (its layout's units).
     seg_at : int
-        That block's start.
+        Its walls' segment block's start.
     laws : tuple of numpy.ndarray
         One slice's law of the flat and of the edge round (their layout's units).
     state : numpy.ndarray
         The kernel's state (its layout's units).
     at : tuple of int
-        Where slice 0's flat memo, edge memo and edge history of this wall are
-        (``layout.slice_state_at`` plus the wall's share).
+        Slice 0's flat memo, edge memo and edge history of this wall in ``state``.
     on_roller, on_cage : numpy.ndarray
-        The roller's and the cage's wrenches (N, N m), added to.
+        The roller's and the cage's wrenches, added to (N and N m, the wrench's units).
 
     Returns
     -------

@@ -34,9 +34,27 @@ _SLICE_LAWS = (("law_inner", "slice_law_inner"), ("law_outer", "slice_law_outer"
 
 
 def slice_drops(p, g, centres: np.ndarray, crowned: bool) -> np.ndarray:
-    """The roller crown's drop at the slices' centres (m): the logarithmic profile of the
-    parameter set's ``geometry.roller_crown_*`` (Johns & Gohar 1981, Fujiwara & Kawase
-    2007), or none."""
+    """The roller crown's drop at the slices' centres.
+
+    The logarithmic profile of the parameter set's ``geometry.roller_crown_*`` (Johns &
+    Gohar 1981, Fujiwara & Kawase 2007), or none.
+
+    Parameters
+    ----------
+    p : BearingParameters
+        The parameter set.
+    g : DerivedGeometry
+        Its derived geometry.
+    centres : numpy.ndarray
+        The slices' centres x_k from the roller's middle (m).
+    crowned : bool
+        False: a straight roller (no drop).
+
+    Returns
+    -------
+    numpy.ndarray
+        The drop P(x_k) (m).
+    """
     if not crowned:
         return np.zeros_like(centres)
     c = p.geometry
@@ -55,13 +73,31 @@ def _overlap_area(points: np.ndarray, area: float, pitch: float, inner: float,
 
 
 def end_contact_values(planar: np.ndarray, p, g) -> tuple[dict[str, float], np.ndarray]:
-    """The end contacts' scalars of the spatial block (m, N/m^3, -): the ribs of an NU
+    """The end contacts' scalars of the spatial block and the faces' quadrature points.
+
+    The ribs of an NU
     bearing's outer ring beside the roller track, which is the cage's pocket length
     between its guide rails ((cage width - the rails' widths) / 2 from the middle), from
     the cage's land (outer-guided) or half a roller radius below the raceway down to the
     raceway; the pocket's ends; the foundation moduli of the face's part a centred
     roller bears on (:func:`.end_contacts.face_points`); the land's and the pocket's
-    friction coefficients. Also the face's quadrature points (m)."""
+    friction coefficients.
+
+    Parameters
+    ----------
+    planar : numpy.ndarray
+        The planar kernel's parameter array (its layout's units).
+    p : BearingParameters
+        The (mounted) parameter set.
+    g : DerivedGeometry
+        Its derived geometry.
+
+    Returns
+    -------
+    tuple
+        The scalars by name (m, m^2, N/m^3, -: :data:`.layout.SPATIAL_SCALARS`) and the
+        face's quadrature points, (x, y) flat (m).
+    """
     points, area = face_points(g.roller_radius)
     ro = float(planar[L.P_OUTER_RACEWAY_RADIUS])
     top = (float(planar[L.P_LAND_RADIUS]) if p.cage.guide == "outer"
@@ -81,8 +117,34 @@ def end_contact_values(planar: np.ndarray, p, g) -> tuple[dict[str, float], np.n
 
 def spatial_parameters(planar: np.ndarray, p, g, model: mujoco.MjModel, *, slices: int,
                        locked: bool, crowned: bool, slice_state: int) -> np.ndarray:
-    """The spatial kernel's parameter array: ``planar`` (the planar kernel's), the
-    spatial block (:mod:`.layout`) and its start (m, rad, and the laws' units)."""
+    """The spatial kernel's parameter array.
+
+    ``planar`` (the planar kernel's), the spatial block (:mod:`.layout`) and its start.
+
+    Parameters
+    ----------
+    planar : numpy.ndarray
+        The planar kernel's parameter array (its layout's units).
+    p : BearingParameters
+        The (mounted) parameter set.
+    g : DerivedGeometry
+        Its derived geometry.
+    model : mujoco.MjModel
+        The spatial model (its joints' addresses).
+    slices : int
+        Slices per roller n.
+    locked : bool
+        Lock skew, tilt and axial motion (a test switch).
+    crowned : bool
+        The crown from the parameter set; False: straight rollers.
+    slice_state : int
+        Where the spatial state starts in the state array.
+
+    Returns
+    -------
+    numpy.ndarray
+        The parameter array (m, rad, and the laws' units).
+    """
     specs = law_specs(p, g, float(planar[L.P_VISCOSITY]))
     centres = slice_centres(specs["law_inner"].length, slices)
     ends, points = end_contact_values(planar, p, g)
@@ -116,9 +178,24 @@ def _quaternion_z(angle: float) -> list[float]:
 
 def spatial_start(model: mujoco.MjModel, qpos: np.ndarray, qvel: np.ndarray,
                   origins: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The spatial model's qpos and qvel of a planar state (every body in the plane,
-    spinning about the bearing's axis): the planar coordinates (:mod:`..dofs`) and the
-    rollers' start centres ``origins`` (Z, 2; m)."""
+    """The spatial model's qpos and qvel of a planar state.
+
+    Every body in the bearing's middle plane, spinning about the bearing's axis.
+
+    Parameters
+    ----------
+    model : mujoco.MjModel
+        The spatial model.
+    qpos, qvel : numpy.ndarray
+        The planar coordinates and their rates (:mod:`..dofs`) (the joints' units).
+    origins : numpy.ndarray
+        The rollers' start centres, (Z, 2) (m).
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        The spatial qpos, with unit quaternions, and qvel (the joints' units).
+    """
     q, v = np.zeros(model.nq), np.zeros(model.nv)
     q[:2], v[:2] = qpos[:2], qvel[:2]             # inner ring x, y; z and tilts 0
     cage = model.joint(f"{names.CAGE}_free")
@@ -137,8 +214,9 @@ def spatial_start(model: mujoco.MjModel, qpos: np.ndarray, qvel: np.ndarray,
 
 
 class SpatialRun:
-    """The spatial model of a planar :class:`..simulation.Simulation`'s bearing, started
-    from its present state.
+    """The spatial model of a planar run's bearing, started from its present state.
+
+    The planar run is a :class:`..simulation.Simulation`.
 
     Parameters
     ----------
@@ -177,24 +255,44 @@ class SpatialRun:
         self.data.qpos[self.model.joint(f"{names.INNER_RING}_tilt_x").qposadr[0]] = misalignment
 
     def step(self, steps: int) -> None:
-        """Advance ``steps`` steps under the spatial kernel."""
+        """Advance ``steps`` steps under the spatial kernel.
+
+        Parameters
+        ----------
+        steps : int
+            The number of steps.
+        """
         with installed_kernel(self.model, self.data, self.kernel_params, self.state,
                               spatial=True):
             mujoco.mj_step(self.model, self.data, nstep=steps)
 
     def forces(self) -> np.ndarray:
-        """The kernel's generalised forces at the present state, without a step (N, N m:
-        the dofs' units); an evaluation the accounting counts as a repeat only right
-        after a step's first stage, so the energies may take it: call it on a fresh
-        run or compare the forces only."""
+        """The kernel's generalised forces at the present state, without a step.
+
+        An evaluation the accounting counts as a repeat only right after a step's first
+        stage, so the energies may take it: call it on a fresh run or compare the forces
+        only.
+
+        Returns
+        -------
+        numpy.ndarray
+            qfrc (N, N m: the dofs' units).
+        """
         with installed_kernel(self.model, self.data, self.kernel_params, self.state,
                               spatial=True):
             mujoco.mj_forward(self.model, self.data)
         return self.data.qfrc_applied.copy()
 
     def planar_view(self) -> tuple[np.ndarray, np.ndarray]:
-        """The present state in the planar model's coordinates (:mod:`..dofs`): each body's
-        centre in the plane, its turn about its own axis and their rates."""
+        """The present state in the planar model's coordinates (:mod:`..dofs`).
+
+        Each body's centre in the plane, its turn about its own axis and their rates.
+
+        Returns
+        -------
+        tuple of numpy.ndarray
+            The coordinates and their rates (the planar joints' units).
+        """
         q, v = self.data.qpos, self.data.qvel
         pq = np.zeros(5 + 3 * self.roller_count)
         pv = np.zeros_like(pq)
@@ -212,9 +310,17 @@ class SpatialRun:
         return pq, pv
 
     def attitudes(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
-        """Every roller's skew (its axis turned towards the circumferential direction) and
-        tilt (towards the radial one) (rad), its axial position (m), and the cage's tilt,
-        its axis against the bearing's (rad)."""
+        """Every roller's skew, tilt and axial position, and the cage's tilt.
+
+        The skew is a roller's axis turned towards the circumferential direction, the
+        tilt towards the radial one; the cage's tilt is its axis against the bearing's.
+
+        Returns
+        -------
+        tuple
+            The skews (rad), tilts (rad) and axial positions (m), each (Z,), and the
+            cage's tilt (rad).
+        """
         q, v = self.data.qpos, self.data.qvel
         skew, tilt, axial = (np.zeros(self.roller_count) for _ in range(3))
         for k in range(self.roller_count):
@@ -230,24 +336,48 @@ class SpatialRun:
         return skew, tilt, axial, math.acos(min(1.0, rotation[2, 2]))
 
     def energies(self) -> np.ndarray:
-        """Energy of every source (layout.SOURCES) over the steps taken so far (J)."""
+        """Energy of every source (layout.SOURCES) over the steps taken so far.
+
+        Returns
+        -------
+        numpy.ndarray
+            The energies (J).
+        """
         return state_arrays.energies_at(self.state, self.data.time,
                                         self.model.opt.timestep)
 
     def end_energies(self) -> tuple[float, float]:
-        """The energy the roller ends have taken on the ribs and on the pocket ends (J)."""
+        """The energy the roller ends have taken on the ribs and on the pocket ends.
+
+        Returns
+        -------
+        tuple of float
+            On the ribs, on the pocket ends (J).
+        """
         at = int(self.kernel_params[S.spatial_at(self.kernel_params) + S.SP_SLICE_STATE])
         return (float(self.state[at + S.ST_END_RIB_ENERGY]),
                 float(self.state[at + S.ST_END_CAGE_ENERGY]))
 
     def end_peaks(self) -> tuple[float, float]:
-        """The largest normal force of a roller end on a rib and on a pocket end (N)."""
+        """The largest normal force of a roller end on a rib and on a pocket end.
+
+        Returns
+        -------
+        tuple of float
+            On a rib, on a pocket end (N).
+        """
         at = int(self.kernel_params[S.spatial_at(self.kernel_params) + S.SP_SLICE_STATE])
         return (float(self.state[at + S.ST_END_RIB_PEAK]),
                 float(self.state[at + S.ST_END_CAGE_PEAK]))
 
     def mechanical_energy(self) -> float:
-        """Kinetic energy, gravity's potential and the radial load's (J)."""
+        """Kinetic energy, gravity's potential and the radial load's.
+
+        Returns
+        -------
+        float
+            Their sum (J).
+        """
         mujoco.mj_forward(self.model, self.data)   # the mass matrix of this state (no kernel)
         mass = np.zeros((self.model.nv, self.model.nv))
         mujoco.mj_fullM(self.model, self.data, mass)

@@ -296,8 +296,24 @@ def _cage_land_and_load(qfrc, params, sp, ring, cage, mix, races, on_ring, on_ca
 # cached on disk under a hash of the package's source, as the planar kernel (.kernel_cache)
 @source_keyed_njit(error_model="numpy", fastmath={"contract"})
 def spatial_forces(time, qpos, qvel, qfrc, params, state):
-    """Write the spatial bearing's generalised forces into ``qfrc`` (the module's
-    docstring); the same signature as the planar ``bearing_forces``."""
+    """Write the spatial bearing's generalised forces into ``qfrc``.
+
+    What it computes is the module's docstring; the signature is the planar
+    ``bearing_forces``'s.
+
+    Parameters
+    ----------
+    time : float
+        MuJoCo's time (s).
+    qpos, qvel : numpy.ndarray
+        The spatial model's coordinates and velocities (the joints' units).
+    qfrc : numpy.ndarray
+        The generalised forces, overwritten (N, N m: the dofs' units).
+    params : numpy.ndarray
+        The spatial kernel's parameter array (its layout's units).
+    state : numpy.ndarray
+        The spatial kernel's state array (its layout's units).
+    """
     z = int(params[P_ROLLER_COUNT])
     sp = spatial_at(params)
     ev = begin_evaluation(time, qpos, z, int(params[P_STAGE_COUNT]), params[P_TIMESTEP],

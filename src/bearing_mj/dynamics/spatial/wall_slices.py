@@ -34,8 +34,9 @@ from .vectors import add, add_into, cross, dot, scale, sub
 def wall_slice(s, p, v, omega, r, cage_p, cage_v, cage_omega, cage_axis, n, gap, phi,
                kappa, law_flat, law_edge, state, at_flat, at_edge, at_plastic,
                yield_approach, on_roller, on_cage):
-    """One slice on one wall: its law, its forces added to the roller's and the cage's
-    wrenches.
+    """One slice on one wall: its law, its forces added to both wrenches.
+
+    The roller's and the cage's wrenches take them.
 
     Parameters
     ----------
@@ -62,7 +63,8 @@ def wall_slice(s, p, v, omega, r, cage_p, cage_v, cage_omega, cage_axis, n, gap,
     yield_approach : float
         The round's yield onset a_y (m).
     on_roller, on_cage : numpy.ndarray
-        Force and moment (6: N, N m) about the roller's and the cage's centre, added to.
+        Force and moment about the roller's and the cage's centre, added to (N and
+        N m, the wrench's units).
 
     Returns
     -------
