@@ -303,6 +303,7 @@ def cage_stability_figure(speed_curves: list[Curve], load_curves: list[Curve]
             _style(ax, group[0], ylabel, "abcd"[row * len(groups) + col])
             ax.set_title(f"({'abcd'[row * len(groups) + col]}) "
                          f"{_fixed_without_others(group[0])}", fontsize=10)
-        axes[0][col].legend(fontsize=7)
+        if axes[0][col].get_legend_handles_labels()[0]:   # no curve: no legend
+            axes[0][col].legend(fontsize=7)
     suptitle(fig, "Cage whirl ratio and stability index")
     return fig
