@@ -33,6 +33,7 @@ from skew_study_outputs import write_outputs
 from bearing_mj import DEFAULT_PARAMETERS
 from bearing_mj.dynamics import Simulation
 from bearing_mj.dynamics import layout as L
+from bearing_mj.dynamics.dofs import ROLLER_SPIN, roller_dof
 from bearing_mj.dynamics.initial_state import ideal_cage_speed
 from bearing_mj.dynamics.spatial import layout as S
 from bearing_mj.dynamics.spatial.run import SpatialRun
@@ -72,6 +73,45 @@ def _seed_skews(run: SpatialRun) -> None:
         run.data.qpos[at + 3:at + 7] = turned
 
 
+def gyroscopic_rate(run: SpatialRun) -> float:
+    """The rate at which the rollers' skew grows with no restraint (1/s).
+
+    A roller of axial and transverse inertias I_z, I_t, spinning at omega_e about its
+    own axis and carried round by the cage at Omega, turned by a small skew psi about
+    its radial direction: its angular momentum, turned with the cage, asks a moment
+    Omega (I_z omega_e - I_t Omega) psi about that direction. Without it,
+    I_t psi'' = -Omega (I_z omega_e - I_t Omega) psi, which grows at
+    sqrt(-Omega (I_z omega_e - I_t Omega) / I_t) where the roller spins against the
+    orbit (omega_e < 0; a roller turning with the cage, omega_e = Omega, is stable as
+    I_z > I_t). From the rollers' mean spin and the cage's at the run's start; 0 if
+    stable."""
+    _, pv = run.planar_view()
+    omega_e = float(np.mean([pv[roller_dof(k) + ROLLER_SPIN] for k in range(run.roller_count)]))
+    cage = float(pv[4])
+    inertia = run.model.body(names.roller(0)).inertia
+    stiffness = cage * (inertia[2] * omega_e - inertia[0] * cage)
+    return math.sqrt(-stiffness / inertia[0]) if stiffness < 0.0 else 0.0
+
+
+def _rms_skew(run: SpatialRun) -> float:
+    skew = run.attitudes()[0]
+    return float(np.sqrt((skew**2).mean()))
+
+
+def early_growth(run: SpatialRun, steps: int, chunks: int) -> float:
+    """The rms skew's growth rate over the run's first ``chunks`` x ``steps`` steps
+    (1/s): the slope of its logarithm, fitted while it stays below 1 mrad."""
+    dt = run.model.opt.timestep
+    times, values = [0.0], [_rms_skew(run)]
+    for i in range(chunks):
+        run.step(steps)
+        if values[-1] >= 1e-3:
+            continue
+        times.append((i + 1) * steps * dt)
+        values.append(_rms_skew(run))
+    return float(np.polyfit(times, np.log(values), 1)[0])
+
+
 def _stats(name: str, values: np.ndarray, scale: float) -> dict[str, float]:
     a = np.abs(values) * scale
     return {f"{name}_mean_abs": float(a.mean()), f"{name}_rms": float(np.sqrt((a**2).mean())),
@@ -101,7 +141,10 @@ def spatial_case(sim: Simulation, misalignment_mrad: float, transient_s: float,
     run = SpatialRun(sim, slices=SLICES, misalignment=misalignment_mrad * 1e-3)
     _seed_skews(run)
     dt = run.model.opt.timestep
-    run.step(int(round(transient_s / dt)))
+    gyroscopic = gyroscopic_rate(run)
+    early_steps, chunks = 25, 20
+    growth = early_growth(run, early_steps, chunks)
+    run.step(int(round(transient_s / dt)) - early_steps * chunks)
     _window_start(run)
     before, ends_before = run.energies().copy(), sum(run.end_energies())
     samples = int(round(window_s / dt)) // SAMPLE_STEPS
@@ -117,7 +160,9 @@ def spatial_case(sim: Simulation, misalignment_mrad: float, transient_s: float,
     cage_speed = (turned[-1] - turned[0]) / ((samples - 1) * SAMPLE_STEPS * dt)
     rib, pocket_end = run.end_peaks()
     deg = 180.0 / math.pi
-    return {"status": "ok", **_stats("roller_skew_deg", np.array(skew), deg),
+    return {"status": "ok", "gyroscopic_rate_per_s": gyroscopic,
+            "early_growth_rate_per_s": growth,
+            **_stats("roller_skew_deg", np.array(skew), deg),
             **_stats("roller_tilt_deg", np.array(tilt), deg),
             "roller_axial_um_max_abs": float(np.abs(axial).max() * 1e6),
             "cage_tilt_deg_max_abs": float(max(cage_tilt) * deg),
