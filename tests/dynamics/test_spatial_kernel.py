@@ -158,3 +158,6 @@ def test_a_misalignment_stays_imposed_and_the_attitudes_read_the_axes(planar):
     run.step(200)
     assert run.data.qpos[tilt_x] == 1e-3
     assert run.state[L.S_DIVERGED] == 0.0
+    tilted = Simulation(planar.params.replace(**{"operating.misalignment": 2e-3}),
+                        mounting="as_given")
+    assert SpatialRun(tilted, slices=1).data.qpos[tilt_x] == 2e-3   # the set's own

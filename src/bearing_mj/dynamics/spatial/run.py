@@ -228,13 +228,14 @@ class SpatialRun:
         Lock skew, tilt and axial motion (the kernel's test switch).
     crowned : bool
         The rollers' crown from the parameter set; False: straight rollers.
-    misalignment : float
+    misalignment : float or None
         The inner ring's tilt about the x axis, across the radial load (rad); the ring's
-        tilts take no force, so it stays imposed.
+        tilts take no force, so it stays imposed. None: the parameter set's
+        ``operating.misalignment_mrad``.
     """
 
     def __init__(self, planar, *, slices: int, locked: bool = False, crowned: bool = True,
-                 misalignment: float = 0.0):
+                 misalignment: float | None = None):
         self.params, self.geometry = planar.params, planar.geometry
         self.model = build_model(self.params, motion="spatial").model
         self.model.opt.timestep = planar.model.opt.timestep
@@ -252,7 +253,8 @@ class SpatialRun:
                                                              start.qvel, self.origins)
         self.data.time = start.time
         self.state[L.S_MIXTURE_SPEED] = planar.state[L.S_MIXTURE_SPEED]
-        self.data.qpos[self.model.joint(f"{names.INNER_RING}_tilt_x").qposadr[0]] = misalignment
+        tilt = self.params.operating.misalignment if misalignment is None else misalignment
+        self.data.qpos[self.model.joint(f"{names.INNER_RING}_tilt_x").qposadr[0]] = tilt
 
     def step(self, steps: int) -> None:
         """Advance ``steps`` steps under the spatial kernel.
