@@ -136,9 +136,13 @@ def _losses(run: SpatialRun, before: np.ndarray, ends_before: float, window_s: f
 
 
 def spatial_case(sim: Simulation, misalignment_mrad: float, transient_s: float,
-                 window_s: float) -> dict:
-    """One misalignment from the settled planar run ``sim``: the window's measures."""
-    run = SpatialRun(sim, slices=SLICES, misalignment=misalignment_mrad * 1e-3)
+                 window_s: float, slices: int = SLICES, timestep: float | None = None) -> dict:
+    """One misalignment from the settled planar run ``sim``: the window's measures (at
+    ``slices`` per roller and, if given, another time step than the planar run's, s)."""
+    run = SpatialRun(sim, slices=slices, misalignment=misalignment_mrad * 1e-3)
+    if timestep is not None:
+        run.model.opt.timestep = timestep
+        run.kernel_params[L.P_TIMESTEP] = timestep
     _seed_skews(run)
     dt = run.model.opt.timestep
     gyroscopic = gyroscopic_rate(run)
