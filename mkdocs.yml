@@ -99,6 +99,7 @@ nav:
       - Time-step convergence: validation/timestep_convergence.md
       - Slices per roller: validation/slice_convergence.md
       - Roller skew, spatial: validation/spatial_skew.md
+      - Spatial convergence: validation/spatial_convergence.md
   - Performance: performance.md
   - Developer guide: developer.md
   - Changelog: changelog.md
