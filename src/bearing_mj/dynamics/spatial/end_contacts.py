@@ -21,7 +21,7 @@ import numpy as np
 from numba import njit
 
 from ...contact.end_face import face_traction, foundation_pressure
-from .race_slices import _cross
+from .vectors import add, add_into, cross, dot, scale, sub
 
 
 @njit(cache=True)
@@ -30,9 +30,9 @@ def face_reach(centre, face_x, face_y, origin, normal, offset, r):
 
     Parameters
     ----------
-    centre, face_x, face_y : numpy.ndarray
-        The face's centre (m) and its two in-plane unit axes (-).
-    origin, normal : numpy.ndarray
+    centre, face_x, face_y : tuple of float
+        The face's centre (m) and its two in-plane unit axes (-); numpy arrays of 3 too.
+    origin, normal : tuple of float
         The plane's point o (m) and normal nu (-).
     offset : float
         h (m).
@@ -44,8 +44,8 @@ def face_reach(centre, face_x, face_y, origin, normal, offset, r):
     float
         (centre - o) . nu - h + r |(face_x . nu, face_y . nu)| (m).
     """
-    a, b = face_x @ normal, face_y @ normal
-    return (centre - origin) @ normal - offset + r * math.sqrt(a * a + b * b)
+    a, b = dot(face_x, normal), dot(face_y, normal)
+    return dot(sub(centre, origin), normal) - offset + r * math.sqrt(a * a + b * b)
 
 
 @njit(cache=True)
@@ -57,20 +57,21 @@ def end_face(centre, face_x, face_y, points, area, roller, plane, band, counter,
 
     Parameters
     ----------
-    centre, face_x, face_y : numpy.ndarray
-        The face's centre (m) and its in-plane unit axes, the roller's x and y (-).
+    centre, face_x, face_y : tuple of float
+        The face's centre (m) and its in-plane unit axes, the roller's x and y (-);
+        numpy arrays of 3 too, as every vector here.
     points : numpy.ndarray
         The quadrature points (x, y) in the face's axes, flat (m).
     area : float
         Each point's share of the face (m^2).
-    roller : tuple of numpy.ndarray
+    roller : tuple
         The roller's centre (m), velocity (m/s), angular velocity (rad/s).
     plane : tuple
         The counter-face's point o (m), normal nu (-) and offset h (m).
     band : tuple
         The axis the radii are measured from: a point on it (m), its direction (-), and
         rho_min, rho_max (m).
-    counter : tuple of numpy.ndarray
+    counter : tuple
         The counter-body's centre (m), velocity (m/s), angular velocity (rad/s).
     law : tuple of float
         The foundation modulus k (N/m^3), Hunt-Crossley c_H (s/m), mu (-), v_0 (m/s).
@@ -90,31 +91,33 @@ def end_face(centre, face_x, face_y, points, area, roller, plane, band, counter,
     modulus, hunt_crossley, friction, smoothing = law
     force_sum, absorbed = 0.0, 0.0
     for i in range(points.size // 2):
-        q = centre + points[2 * i] * face_x + points[2 * i + 1] * face_y
-        depth = (q - origin) @ normal - offset
+        q = add(centre, add(scale(points[2 * i], face_x), scale(points[2 * i + 1], face_y)))
+        depth = dot(sub(q, origin), normal) - offset
         if depth <= 0.0:
             continue
-        d = q - axis_point
-        radial = d - (d @ axis) * axis
-        rho = math.sqrt(radial @ radial)
+        d = sub(q, axis_point)
+        radial = sub(d, scale(dot(d, axis), axis))
+        rho = math.sqrt(dot(radial, radial))
         if rho < rho_min or rho > rho_max:
             continue
-        relative = v + _cross(omega, q - p) - c_v - _cross(c_omega, q - c_centre)
-        rate = relative @ normal
+        relative = sub(add(v, cross(omega, sub(q, p))),
+                       add(c_v, cross(c_omega, sub(q, c_centre))))
+        rate = dot(relative, normal)
         pressure = foundation_pressure(depth, rate, modulus, hunt_crossley)
         if pressure == 0.0:
             continue
-        slide = relative - rate * normal
-        speed = math.sqrt(slide @ slide)
-        force = -(pressure * area) * normal
+        slide = sub(relative, scale(rate, normal))
+        speed = math.sqrt(dot(slide, slide))
+        force = scale(-(pressure * area), normal)
         if speed > 0.0:
-            force -= (face_traction(pressure, speed, friction, smoothing) * area / speed) * slide
-        on_roller[:3] += force
-        on_roller[3:] += _cross(q - p, force)
-        on_counter[:3] -= force
-        on_counter[3:] -= _cross(q - c_centre, force)
+            force = sub(force, scale(face_traction(pressure, speed, friction, smoothing)
+                                     * area / speed, slide))
+        add_into(on_roller, 0, force)
+        add_into(on_roller, 3, cross(sub(q, p), force))
+        add_into(on_counter, 0, scale(-1.0, force))
+        add_into(on_counter, 3, scale(-1.0, cross(sub(q, c_centre), force)))
         force_sum += pressure * area
-        absorbed -= force @ relative
+        absorbed -= dot(force, relative)
     return force_sum, absorbed
 
 

@@ -59,10 +59,10 @@ from .layout import (FREE_DOF, FREE_QPOS, SP_AT_END_POINTS, SP_END_POINT_AREA,
                      slice_state_at, spatial_at)
 from .end_contacts import end_face, face_reach
 from .roller_contacts import race_contact, wall_contact
-from .vectors import vec
+from .vectors import add, dot, scale, vec
 
-_Z_AXIS = np.array([0.0, 0.0, 1.0])
-_ORIGIN = np.zeros(3)
+_Z_T = (0.0, 0.0, 1.0)
+_ORIGIN_T = (0.0, 0.0, 0.0)
 #: The outer ring: centred, along z, at rest (centre, axis, velocity, tilt rate).
 _FIXED_RING = ((0.0, 0.0, 0.0), (0.0, 0.0, 1.0), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0))
 
@@ -95,21 +95,20 @@ def _lock(qfrc, dof):
 @njit
 def _planar_view(qpos, qvel, params, sp, z, wc):
     """The rollers' motion in the bearing's plane, in the planar kernel's coordinates
-    (their displacement from their start, its rate, their spin), for the mixture."""
+    (their displacement from their start, its rate, their spin about their own axis,
+    which is the body-frame angular velocity's z), for the mixture."""
     pq = np.zeros(FIRST_ROLLER_DOF + DOFS_PER_ROLLER * z)
     pv = np.zeros(FIRST_ROLLER_DOF + DOFS_PER_ROLLER * z)
     origins = params[int(params[P_AT_ROLLER_ORIGIN]):]
+    at_q, at_v = int(params[sp + SP_ROLLER_QPOS]), int(params[sp + SP_ROLLER_DOF])
     for k in range(z):
-        p, rotation, v, omega = free_body(qpos, qvel,
-                                          int(params[sp + SP_ROLLER_QPOS]) + FREE_QPOS * k,
-                                          int(params[sp + SP_ROLLER_DOF]) + FREE_DOF * k)
+        q, d = at_q + FREE_QPOS * k, at_v + FREE_DOF * k
         j = roller_dof(k)
-        pq[j + ROLLER_X] = p[0] - origins[2 * k]
-        pq[j + ROLLER_Y] = p[1] - origins[2 * k + 1]
-        pv[j + ROLLER_X] = v[0]
-        pv[j + ROLLER_Y] = v[1]
-        pv[j + ROLLER_SPIN] = (omega[0] * rotation[0, 2] + omega[1] * rotation[1, 2]
-                             + omega[2] * rotation[2, 2])
+        pq[j + ROLLER_X] = qpos[q] - origins[2 * k]
+        pq[j + ROLLER_Y] = qpos[q + 1] - origins[2 * k + 1]
+        pv[j + ROLLER_X] = qvel[d]
+        pv[j + ROLLER_Y] = qvel[d + 1]
+        pv[j + ROLLER_SPIN] = qvel[d + 5]    # the angular velocity is in the body's frame
     return pq, pv, origins
 
 
@@ -188,43 +187,53 @@ def _side(v):
     return 1.0 if v >= 0.0 else -1.0
 
 
+@njit(inline="always")
+def _column(m, j):
+    """Column j of a 3x3 matrix as a tuple."""
+    return (m[0, j], m[1, j], m[2, j])
+
+
 @njit
 def _ends(k, state, ev, params, sp, body, cage, on_roller, on_cage_ends):
     """Roller k's two end faces on the outer ring's ribs and on its pocket's ends: the
     forces into the wrenches, their energies and peaks into the spatial state."""
-    p, rotation, v, omega = body
-    e, face_x, face_y = rotation[:, 2].copy(), rotation[:, 0].copy(), rotation[:, 1].copy()
+    p, rotation, v, omega = (vec(body[0]), body[1], vec(body[2]), vec(body[3]))
+    e, face_x, face_y = _column(rotation, 2), _column(rotation, 0), _column(rotation, 1)
     r = params[P_ROLLER_RADIUS]
     points = params[int(params[sp + SP_AT_END_POINTS]):][:2 * int(params[sp + SP_END_POINT_COUNT])]
     area = params[sp + SP_END_POINT_AREA]
     cage_p, cage_rotation, cage_v, cage_omega = cage
-    cage_axis = cage_rotation[:, 2].copy()
+    cage_axis = _column(cage_rotation, 2)
     at = int(params[P_AT_POCKET_AXIS]) + 2 * k
-    pocket = cage_p + params[P_PITCH_RADIUS] * (
-        cage_rotation @ np.array([params[at], params[at + 1], 0.0]))
+    ax, ay = params[at], params[at + 1]
+    pocket = add(vec(cage_p), scale(params[P_PITCH_RADIUS],
+                                    add(scale(ax, _column(cage_rotation, 0)),
+                                        scale(ay, _column(cage_rotation, 1)))))
     roller = (p, v, omega)
     damping, smoothing = params[P_HUNT_CROSSLEY], params[P_SLIP_SMOOTHING]
-    rib_band = (_ORIGIN, _Z_AXIS, params[sp + SP_RIB_TOP_RADIUS], params[P_OUTER_RACEWAY_RADIUS])
+    rib_band = (_ORIGIN_T, _Z_T, params[sp + SP_RIB_TOP_RADIUS], params[P_OUTER_RACEWAY_RADIUS])
     rib_law = (params[sp + SP_RIB_MODULUS], damping, params[sp + SP_RIB_FRICTION], smoothing)
-    cage_band = (cage_p, cage_axis, params[P_CAGE_INNER_RADIUS], params[P_CAGE_OUTER_RADIUS])
+    cage_band = (vec(cage_p), cage_axis, params[P_CAGE_INNER_RADIUS],
+                 params[P_CAGE_OUTER_RADIUS])
     cage_law = (params[sp + SP_POCKET_END_MODULUS], damping,
                 params[sp + SP_POCKET_END_FRICTION], smoothing)
-    fixed = (_ORIGIN, _ORIGIN, _ORIGIN)
+    counter = (vec(cage_p), vec(cage_v), vec(cage_omega))
     rib, pocket_end, p_rib, p_cage = 0.0, 0.0, 0.0, 0.0
+    fixed_ring = np.zeros(6)     # the outer ring's share: held, not needed
     for side in (1.0, -1.0):
-        centre = p + (side * params[sp + SP_HALF_LENGTH]) * e
+        centre = add(p, scale(side * params[sp + SP_HALF_LENGTH], e))
         if params[sp + SP_RIB_HALF_WIDTH] > 0.0:
-            plane = (_ORIGIN, _side(side * e[2]) * _Z_AXIS, params[sp + SP_RIB_HALF_WIDTH])
+            plane = (_ORIGIN_T, scale(_side(side * e[2]), _Z_T), params[sp + SP_RIB_HALF_WIDTH])
             if face_reach(centre, face_x, face_y, plane[0], plane[1], plane[2], r) > 0.0:
                 f, power = end_face(centre, face_x, face_y, points, area, roller, plane,
-                                    rib_band, fixed, rib_law, on_roller, np.zeros(6))
+                                    rib_band, (_ORIGIN_T, _ORIGIN_T, _ORIGIN_T), rib_law,
+                                    on_roller, fixed_ring)
                 rib, p_rib = max(rib, f), p_rib + power
-        plane = (pocket, _side(side * (e @ cage_axis)) * cage_axis,
+        plane = (pocket, scale(_side(side * dot(e, cage_axis)), cage_axis),
                  params[sp + SP_POCKET_HALF_LENGTH])
         if face_reach(centre, face_x, face_y, plane[0], plane[1], plane[2], r) > 0.0:
             f, power = end_face(centre, face_x, face_y, points, area, roller, plane,
-                                cage_band, (cage_p, cage_v, cage_omega), cage_law,
-                                on_roller, on_cage_ends)
+                                cage_band, counter, cage_law, on_roller, on_cage_ends)
             pocket_end, p_cage = max(pocket_end, f), p_cage + power
     start = int(params[sp + SP_SLICE_STATE])
     state[start + ST_END_RIB_ENERGY] += ev.weight_dt * p_rib
@@ -251,7 +260,7 @@ def _roller(k, qpos, qvel, qfrc, params, sp, state, ev, time, ring, cage, mix, o
     walls = _walls(k, state, ev, time, z, cage, roller, params, sp, on_roller, on_cage,
                    sums[1])
     _ends(k, state, ev, params, sp, (p, rotation, v, omega), cage, on_roller, on_cage_ends)
-    spin = omega @ e
+    spin = qvel[dof + 5]     # about the roller's own axis (body frame)
     dfx, dfy, dtz, p_drag, p_churn = roller_drag_and_churning(p[0], p[1], v[0], v[1], spin,
                                                               mix.speed, params)
     add_energy(state, ev, E_ROLLER_DRAG, p_drag)
