@@ -33,6 +33,7 @@ from skew_study_outputs import write_outputs
 from bearing_mj import DEFAULT_PARAMETERS
 from bearing_mj.dynamics import Simulation
 from bearing_mj.dynamics import layout as L
+from bearing_mj.dynamics.cage_motion import cage_motion
 from bearing_mj.dynamics.dofs import ROLLER_SPIN, roller_dof
 from bearing_mj.dynamics.initial_state import ideal_cage_speed
 from bearing_mj.dynamics.spatial import layout as S
@@ -136,9 +137,11 @@ def _losses(run: SpatialRun, before: np.ndarray, ends_before: float, window_s: f
 
 
 def spatial_case(sim: Simulation, misalignment_mrad: float, transient_s: float,
-                 window_s: float, slices: int = SLICES, timestep: float | None = None) -> dict:
+                 window_s: float, slices: int = SLICES, timestep: float | None = None,
+                 clearance: float = math.nan) -> dict:
     """One misalignment from the settled planar run ``sim``: the window's measures (at
-    ``slices`` per roller and, if given, another time step than the planar run's, s)."""
+    ``slices`` per roller and, if given, another time step than the planar run's, s;
+    the cage's stability index needs its guide's radial ``clearance``, m)."""
     run = SpatialRun(sim, slices=slices, misalignment=misalignment_mrad * 1e-3)
     if timestep is not None:
         run.model.opt.timestep = timestep
@@ -152,24 +155,29 @@ def spatial_case(sim: Simulation, misalignment_mrad: float, transient_s: float,
     _window_start(run)
     before, ends_before = run.energies().copy(), sum(run.end_energies())
     samples = int(round(window_s / dt)) // SAMPLE_STEPS
-    skew, tilt, axial, cage_tilt, cage_angle = [], [], [], [], []
+    skew, tilt, axial, cage_tilt, cage_angle, cage = [], [], [], [], [], []
     for _ in range(samples):
         run.step(SAMPLE_STEPS)
         if run.state[L.S_DIVERGED] != 0.0:
             return {"status": "diverged", "diverged_at_s": float(run.state[L.S_DIVERGED_TIME])}
         s, t, z, c = run.attitudes()
         skew.append(s), tilt.append(t), axial.append(z), cage_tilt.append(c)
-        cage_angle.append(run.planar_view()[0][4])
+        pq, pv = run.planar_view()
+        cage_angle.append(pq[4])
+        cage.append((run.data.time, pq[2], pq[3], pv[4]))
     turned = np.unwrap(np.array(cage_angle))
     cage_speed = (turned[-1] - turned[0]) / ((samples - 1) * SAMPLE_STEPS * dt)
     rib, pocket_end = run.end_peaks()
     deg = 180.0 / math.pi
+    motion = cage_motion(*np.array(cage).T, clearance)
     return {"status": "ok", "gyroscopic_rate_per_s": gyroscopic,
             "early_growth_rate_per_s": growth,
             **_stats("roller_skew_deg", np.array(skew), deg),
             **_stats("roller_tilt_deg", np.array(tilt), deg),
             "roller_axial_um_max_abs": float(np.abs(axial).max() * 1e6),
             "cage_tilt_deg_max_abs": float(max(cage_tilt) * deg),
+            "cage_whirl_ratio": motion.whirl_ratio, "cage_stability_index": motion.stability_index,
+            "cage_orbit_class": motion.orbit_class,
             "flange_peak_force_N": rib, "pocket_end_peak_force_N": pocket_end,
             "pocket_peak_force_N": float(run.state[L.S_PEAK_FORCE:L.S_PEAK_FORCE
                                                    + L.WALL_COUNT].max()),
@@ -190,9 +198,13 @@ def point(shape: str, load_N: float, transient_s: float, window_s: float,
         row = {"pocket_shape": shape, "load_N": load_N, "speed_rpm": SPEED_RPM,
                "misalignment_mrad": mis, "planar_cage_slip": planar.cage_slip_rate,
                "planar_total_loss_W": sum(planar.losses_W.values()),
+               "planar_cage_whirl_ratio": planar.cage.whirl_ratio,
+               "planar_cage_stability_index": planar.cage.stability_index,
+               "planar_cage_orbit_class": planar.cage.orbit_class,
                "planar_pocket_loss_W": sum(v for k, v in planar.losses_W.items()
                                            if k.startswith("wall_") or k == "rolling_pocket"),
-               **spatial_case(sim, mis, transient_s, window_s),
+               **spatial_case(sim, mis, transient_s, window_s,
+                              clearance=planar.guide_radial_clearance_um * 1e-6),
                "planar_wall_s": settle_wall, "spatial_wall_s": time.perf_counter() - t}
         (work / f"{shape}_{load_N:g}N_{mis:g}mrad.json").write_text(json.dumps(row))
         rows.append(row)
