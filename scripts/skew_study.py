@@ -218,16 +218,23 @@ def _done(work: Path, shape: str, load_N: float) -> list[dict] | None:
     return None
 
 
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__,
+def study_arguments(description: str, name: str) -> argparse.Namespace:
+    """The spatial studies' command line: where results and work go, the workers, the
+    transient and the window (ms); the work folder made."""
+    parser = argparse.ArgumentParser(description=description,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--out", type=Path, default=Path("docs/figures/spatial_skew"))
-    parser.add_argument("--work", type=Path, default=Path("build/spatial_skew"))
+    parser.add_argument("--out", type=Path, default=Path("docs/figures") / name)
+    parser.add_argument("--work", type=Path, default=Path("build") / name)
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--transient-ms", type=float, default=10.0)
     parser.add_argument("--window-ms", type=float, default=10.0)
     args = parser.parse_args()
     args.work.mkdir(parents=True, exist_ok=True)
+    return args
+
+
+def main() -> None:
+    args = study_arguments(__doc__, "spatial_skew")
     start = time.perf_counter()
     rows, todo = [], []
     for shape in SHAPES:

@@ -14,14 +14,13 @@ already in ``--work``.
 
 from __future__ import annotations
 
-import argparse
 import csv
 import json
 import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 
-from skew_study import point_parameters, spatial_case
+from skew_study import point_parameters, spatial_case, study_arguments
 from validation_pages import new_record, write_pages, write_record
 
 from bearing_mj.dynamics import Simulation
@@ -57,15 +56,7 @@ def point(load_N: float, misalignment_mrad: float, transient_s: float, window_s:
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__,
-                                     formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--out", type=Path, default=Path("docs/figures/spatial_convergence"))
-    parser.add_argument("--work", type=Path, default=Path("build/spatial_convergence"))
-    parser.add_argument("--workers", type=int, default=2)
-    parser.add_argument("--transient-ms", type=float, default=10.0)
-    parser.add_argument("--window-ms", type=float, default=10.0)
-    args = parser.parse_args()
-    args.work.mkdir(parents=True, exist_ok=True)
+    args = study_arguments(__doc__, "spatial_convergence")
     start = time.perf_counter()
     rows = []
     with ProcessPoolExecutor(max_workers=args.workers) as pool:

@@ -356,9 +356,7 @@ class SpatialRun:
         tuple of float
             On the ribs, on the pocket ends (J).
         """
-        at = int(self.kernel_params[S.spatial_at(self.kernel_params) + S.SP_SLICE_STATE])
-        return (float(self.state[at + S.ST_END_RIB_ENERGY]),
-                float(self.state[at + S.ST_END_CAGE_ENERGY]))
+        return self._spatial_pair(S.ST_END_RIB_ENERGY, S.ST_END_CAGE_ENERGY)
 
     def end_peaks(self) -> tuple[float, float]:
         """The largest normal force of a roller end on a rib and on a pocket end.
@@ -368,9 +366,12 @@ class SpatialRun:
         tuple of float
             On a rib, on a pocket end (N).
         """
+        return self._spatial_pair(S.ST_END_RIB_PEAK, S.ST_END_CAGE_PEAK)
+
+    def _spatial_pair(self, first: int, second: int) -> tuple[float, float]:
+        """Two fields of the spatial state's header."""
         at = int(self.kernel_params[S.spatial_at(self.kernel_params) + S.SP_SLICE_STATE])
-        return (float(self.state[at + S.ST_END_RIB_PEAK]),
-                float(self.state[at + S.ST_END_CAGE_PEAK]))
+        return float(self.state[at + first]), float(self.state[at + second])
 
     def mechanical_energy(self) -> float:
         """Kinetic energy, gravity's potential and the radial load's.
