@@ -70,11 +70,43 @@ def reference_trajectory(sim: Simulation, duration: float, samples: int,
         bearing_forces(t, q, v, qfrc, params, state)
         return np.concatenate([v, qfrc / masses + gravity])
 
-    t0 = sim.data.time
+    return integrate_dop853(rhs, sim.data, duration, samples, rtol, atol)
+
+
+def integrate_dop853(rhs, data, duration: float, samples: int, rtol: float, atol: float):
+    """Integrate y' = rhs(t, y), y = (qpos, qvel), from MuJoCo's ``data`` with DOP853.
+
+    Parameters
+    ----------
+    rhs : callable
+        rhs(t, y) -> y' (the joints' units per second).
+    data : mujoco.MjData
+        The start: its time (s), qpos and qvel (the joints' units).
+    duration : float
+        The time span (s).
+    samples : int
+        Evenly spaced output times, both ends included.
+    rtol, atol : float
+        The tolerances (-; the coordinates' and velocities' units).
+
+    Returns
+    -------
+    t : numpy.ndarray
+        The output times (s).
+    qpos, qvel : numpy.ndarray
+        (samples, nq) and (samples, nv) (the joints' units).
+
+    Raises
+    ------
+    RuntimeError
+        The integration failed.
+    """
+    nq = data.qpos.size
+    t0 = data.time
     times = np.linspace(t0, t0 + duration, samples)
-    y0 = np.concatenate([sim.data.qpos, sim.data.qvel])
+    y0 = np.concatenate([data.qpos, data.qvel])
     solution = solve_ivp(rhs, (t0, t0 + duration), y0, method="DOP853", t_eval=times,
                          rtol=rtol, atol=atol)
     if not solution.success:
         raise RuntimeError(f"reference integration failed: {solution.message}")
-    return solution.t, solution.y[:n].T, solution.y[n:].T
+    return solution.t, solution.y[:nq].T, solution.y[nq:].T

@@ -18,10 +18,10 @@ spatial model (tests/dynamics/test_spatial_reference.py), as
 from __future__ import annotations
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
 from .. import layout as L
 from .. import state_arrays
+from ..reference import integrate_dop853
 from ...mjcf import names
 from . import layout as S
 from .step import spatial_forces
@@ -120,11 +120,4 @@ def spatial_reference_trajectory(run, duration: float, samples: int, rtol: float
         v_rate[ring_v:ring_v + 3] += gravity
         return np.concatenate([q_rate, v_rate])
 
-    t0 = run.data.time
-    times = np.linspace(t0, t0 + duration, samples)
-    y0 = np.concatenate([run.data.qpos, run.data.qvel])
-    solution = solve_ivp(rhs, (t0, t0 + duration), y0, method="DOP853", t_eval=times,
-                         rtol=rtol, atol=atol)
-    if not solution.success:
-        raise RuntimeError(f"spatial reference integration failed: {solution.message}")
-    return solution.t, solution.y[:nq].T, solution.y[nq:].T
+    return integrate_dop853(rhs, run.data, duration, samples, rtol, atol)
